@@ -1,0 +1,12 @@
+// Subcommand registration for the sws tool: each Add*Command adds its subcommands to the app and
+// binds their handlers. Handlers throw sws::InputError for bad input; main turns that into a
+// message and exit code 2.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace sws::app {
+
+void AddWorldCommand(CLI::App& app);
+
+}  // namespace sws::app

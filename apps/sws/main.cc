@@ -1,0 +1,31 @@
+// sws: the testbed's one command-line tool. See `sws --help` and docs/cli.md.
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "apps/sws/commands.h"
+#include "stack/common/error.h"
+#include "stack/common/version.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"sws: simulation-first testbed and autonomy stack for smart wheelchairs on city sidewalks"};
+  app.set_version_flag("--version", std::string("sws ") + sws::kVersion);
+  app.require_subcommand(1);
+  int verbosity = 0;
+  app.add_flag("-v,--verbose", verbosity, "More log output (-v info, -vv debug)");
+  app.parse_complete_callback([&] {
+    spdlog::set_level(verbosity >= 2 ? spdlog::level::debug : verbosity == 1 ? spdlog::level::info : spdlog::level::warn);
+  });
+  spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
+  sws::app::AddWorldCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const sws::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,74 @@
+// sws world generate | render
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+#include "apps/sws/commands.h"
+#include "stack/io/output_files.h"
+#include "worlds/mjcf_writer.h"
+#include "worlds/world_files.h"
+#include "worlds/world_generator.h"
+#include "worlds/world_spec.h"
+
+namespace sws::app {
+namespace {
+
+struct GenerateOptions {
+  std::string spec_file;
+  std::string out_dir;
+  std::optional<uint64_t> seed;
+};
+
+void RunGenerate(const GenerateOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const worlds::WorldSpec spec = worlds::LoadWorldSpec(o.spec_file);
+  const uint64_t seed = o.seed.value_or(spec.seed);
+  const worlds::World world = worlds::GenerateWorld(spec, seed);
+  const std::string mjcf = worlds::WorldToMjcf(world);
+  nlohmann::ordered_json summary = worlds::WorldSummary(world);
+  const double generate_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  io::OutputDirectory out(o.out_dir);
+  out.Add("world.xml", mjcf);
+  out.Add("landmarks.geojson", worlds::LandmarksGeoJson(world).dump(1) + "\n");
+  out.Add("route.geojson", worlds::RouteGeoJson(world).dump(1) + "\n");
+  out.Add("world.json", summary.dump(2) + "\n");
+  out.Commit();
+  spdlog::info("generated {} in {:.3f} s", spec.name, generate_s);
+
+  std::printf("world %s (seed %llu) -> %s/\n", spec.name.c_str(), static_cast<unsigned long long>(seed), o.out_dir.c_str());
+  std::printf("  loop %.1f m, %zu crossings, %zu destinations, max grade %.1f %%\n", world.loop_length_m,
+              world.crossings.size(), world.route.destinations.size(), 100 * world.MaxGrade());
+  std::string types;
+  for (auto& [k, v] : summary["landmark_count_by_type"].items()) types += fmt::format(" {} {},", k, v.get<int>());
+  types.pop_back();
+  std::printf("  %zu pole landmarks:%s\n", world.poles.size(), types.c_str());
+  std::string distractors;
+  for (auto& [k, v] : summary["distractor_count_by_type"].items()) {
+    if (v.get<int>() > 0) distractors += fmt::format(" {} {},", k, v.get<int>());
+  }
+  if (!distractors.empty()) distractors.pop_back();
+  std::printf("  distractors:%s\n", distractors.c_str());
+  std::printf("  %d geoms, %zu route nodes, %zu route edges, generated in %.2f s\n", worlds::GeomCount(world),
+              world.route.nodes.size(), world.route.edges.size(), generate_s);
+}
+
+}  // namespace
+
+void AddWorldCommand(CLI::App& app) {
+  CLI::App* world = app.add_subcommand("world", "Generate and render procedural sidewalk worlds");
+  world->require_subcommand(1);
+
+  auto generate = std::make_shared<GenerateOptions>();
+  CLI::App* gen = world->add_subcommand("generate", "Generate a world: DIR/world.xml, landmarks.geojson, route.geojson, world.json");
+  gen->add_option("spec", generate->spec_file, "World spec YAML (e.g. worlds/lehigh_loop.yaml)")->required();
+  gen->add_option("--out", generate->out_dir, "Output folder (created if missing)")->required();
+  gen->add_option("--seed", generate->seed, "Seed (default: the spec's seed)");
+  gen->callback([generate] { RunGenerate(*generate); });
+}
+
+}  // namespace sws::app

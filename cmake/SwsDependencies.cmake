@@ -1,0 +1,23 @@
+# Every third-party dependency, found once. Packages come from Debian 12 (scripts/setup.sh).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(mujoco 2.2 REQUIRED)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(GeographicLib REQUIRED)
+find_package(PNG REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+add_library(sws_osmesa INTERFACE)
+target_include_directories(sws_osmesa SYSTEM INTERFACE ${OSMESA_INCLUDE_DIR})
+target_link_libraries(sws_osmesa INTERFACE ${OSMESA_LIBRARY})
+
+add_library(sws_geographiclib INTERFACE)
+target_include_directories(sws_geographiclib SYSTEM INTERFACE ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(sws_geographiclib INTERFACE ${GeographicLib_LIBRARIES})

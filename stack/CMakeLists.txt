@@ -1,0 +1,16 @@
+add_subdirectory(common)
+add_subdirectory(io)
+
+# Layering rule (DESIGN.md): no stack_* target may link a sim_*, worlds_* or robot_* target.
+get_property(stack_dirs DIRECTORY PROPERTY SUBDIRECTORIES)
+foreach(dir IN LISTS stack_dirs)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target IN LISTS targets)
+    get_target_property(links ${target} LINK_LIBRARIES)
+    foreach(link IN LISTS links)
+      if(link MATCHES "^(sim_|worlds|robot_|scenarios_)" OR link MATCHES "mujoco|osmesa")
+        message(FATAL_ERROR "layering: stack target ${target} links ${link}; stack/ must not depend on sim, worlds, robot, scenarios or MuJoCo")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()

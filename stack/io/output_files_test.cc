@@ -1,0 +1,71 @@
+#include "stack/io/output_files.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "stack/common/error.h"
+
+namespace sws::io {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string Read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path TempDir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("sws_output_files_test_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+}  // namespace
+
+TEST(OutputDirectory, FilesAppearOnlyOnCommit) {
+  const fs::path dir = TempDir("commit");
+  {
+    OutputDirectory out(dir);
+    out.Add("a.txt", "alpha");
+    out.Add("b.txt", "beta");
+    EXPECT_FALSE(fs::exists(dir / "a.txt"));
+    out.Commit();
+  }
+  EXPECT_EQ(Read(dir / "a.txt"), "alpha");
+  EXPECT_EQ(Read(dir / "b.txt"), "beta");
+  int entries = 0;
+  for (auto& e : fs::directory_iterator(dir)) entries += e.exists();
+  EXPECT_EQ(entries, 2) << "no staging folder left behind";
+}
+
+TEST(OutputDirectory, AbandonedOutputLeavesNothing) {
+  const fs::path dir = TempDir("abandon");
+  {
+    OutputDirectory out(dir);
+    out.Add("a.txt", "alpha");
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(OutputDirectory, UnwritableFolderIsAnInputError) {
+  EXPECT_THROW(OutputDirectory("/proc/sws_cannot_create_here"), InputError);
+  const fs::path file = TempDir("file_in_the_way");
+  std::ofstream(file) << "x";
+  EXPECT_THROW(OutputDirectory{file}, InputError);
+}
+
+TEST(WriteFileAtomically, ReplacesAndRejectsMissingFolder) {
+  const fs::path dir = TempDir("atomic");
+  fs::create_directories(dir);
+  WriteFileAtomically(dir / "x.json", "1");
+  WriteFileAtomically(dir / "x.json", "2");
+  EXPECT_EQ(Read(dir / "x.json"), "2");
+  EXPECT_THROW(WriteFileAtomically(dir / "missing" / "x.json", "3"), InputError);
+}
+
+}  // namespace sws::io

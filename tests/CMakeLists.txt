@@ -1,0 +1,10 @@
+# Cross-module integration tests. Unit tests sit beside their code.
+sws_test(world_model_test
+  SOURCES world_model_test.cc
+  DEPS worlds sim_model)
+
+# The command line's contract for bad input: message, exit code, no output left behind.
+add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:sws>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_generate_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/generate_test.sh $<TARGET_FILE:sws>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

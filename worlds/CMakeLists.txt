@@ -1,0 +1,8 @@
+sws_library(worlds
+  SOURCES buildings.cc ground.cc materials.cc mjcf_writer.cc pedestrians.cc poles.cc route_network.cc
+          scene_geom.cc street_furniture.cc street_layout.cc terrain.cc world.cc world_files.cc
+          world_generator.cc world_spec.cc
+  DEPS stack_common stack_io)
+sws_test(worlds_test
+  SOURCES world_generator_test.cc world_spec_test.cc
+  DEPS worlds)

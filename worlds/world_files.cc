@@ -1,0 +1,143 @@
+#include "worlds/world_files.h"
+
+#include <cmath>
+
+#include "stack/common/version.h"
+#include "stack/io/geojson.h"
+
+namespace sws::worlds {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+double Round(double v, double step = 1e-4) { return std::round(v / step) * step; }
+
+// Distance from p to the closed loop polyline.
+double DistanceToLoop(const World& world, const Eigen::Vector2d& p) {
+  double best = INFINITY;
+  for (size_t k = 0; k < world.loop.size(); ++k) {
+    const Eigen::Vector2d a = world.loop[k], b = world.loop[(k + 1) % world.loop.size()];
+    const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (a + (b - a) * t - p).norm());
+  }
+  return best;
+}
+
+}  // namespace
+
+int GeomCount(const World& world) {
+  int n = static_cast<int>(world.geoms.size());
+  for (const SceneBody& b : world.bodies) n += static_cast<int>(b.geoms.size());
+  return n;
+}
+
+Json LandmarksGeoJson(const World& world) {
+  Json features = Json::array();
+  for (const Pole& p : world.poles) {
+    features.push_back(io::GeoJsonPoint(world.frame, p.position,
+                                        {{"id", p.id},
+                                         {"type", PoleTypeName(p.type)},
+                                         {"radius_m", Round(p.radius_m)},
+                                         {"height_m", Round(p.height_m)},
+                                         {"x_m", Round(p.position.x())},
+                                         {"y_m", Round(p.position.y())},
+                                         {"base_elevation_m", Round(p.base_elevation_m)},
+                                         {"surface", p.surface},
+                                         {"bagged", p.bagged},
+                                         {"bike_chained", p.bike_chained}}));
+  }
+  return io::GeoJsonCollection(world.frame, std::move(features),
+                               {{"name", world.spec.name}, {"seed", world.seed}, {"kind", "ground_truth_landmarks"}});
+}
+
+Json RouteGeoJson(const World& world) {
+  const RouteNetwork& r = world.route;
+  Json features = Json::array();
+  for (const RouteNode& n : r.nodes) {
+    features.push_back(io::GeoJsonPoint(world.frame, n.position,
+                                        {{"feature", "node"},
+                                         {"id", n.id},
+                                         {"x_m", Round(n.position.x())},
+                                         {"y_m", Round(n.position.y())},
+                                         {"z_m", Round(n.elevation_m)}}));
+  }
+  for (const RouteEdge& e : r.edges) {
+    features.push_back(io::GeoJsonLineString(world.frame, {r.nodes[e.from].position, r.nodes[e.to].position},
+                                             {{"feature", "edge"},
+                                              {"from", e.from},
+                                              {"to", e.to},
+                                              {"length_m", Round(e.length_m)},
+                                              {"speed_limit_mps", e.speed_limit_mps},
+                                              {"stop", e.stop},
+                                              {"weight_s", Round(e.weight_s)},
+                                              {"closed", e.closed},
+                                              {"street", e.street}}));
+  }
+  for (const Destination& d : r.destinations) {
+    features.push_back(io::GeoJsonPoint(world.frame, d.position,
+                                        {{"feature", "destination"},
+                                         {"number", d.number},
+                                         {"name", d.name},
+                                         {"node", d.node},
+                                         {"x_m", Round(d.position.x())},
+                                         {"y_m", Round(d.position.y())}}));
+  }
+  std::vector<Eigen::Vector2d> loop = world.loop;
+  loop.push_back(world.loop.front());
+  features.push_back(io::GeoJsonLineString(world.frame, loop, {{"feature", "loop"}, {"length_m", Round(world.loop_length_m)}}));
+  return io::GeoJsonCollection(world.frame, std::move(features),
+                               {{"name", world.spec.name}, {"seed", world.seed}, {"kind", "ground_truth_route_network"}});
+}
+
+Json WorldSummary(const World& world) {
+  Json by_type = Json::object();
+  for (PoleType t : kPoleTypes) by_type[PoleTypeName(t)] = 0;
+  int near_loop = 0;
+  for (const Pole& p : world.poles) {
+    by_type[PoleTypeName(p.type)] = by_type[PoleTypeName(p.type)].get<int>() + 1;
+    near_loop += DistanceToLoop(world, p.position) <= 8.0;
+  }
+  Json distractors = Json::object();
+  for (DistractorType t : kDistractorTypes) distractors[DistractorTypeName(t)] = 0;
+  for (const Distractor& d : world.distractors) {
+    distractors[DistractorTypeName(d.type)] = distractors[DistractorTypeName(d.type)].get<int>() + 1;
+  }
+  int closed = 0, stops = 0;
+  for (const RouteEdge& e : world.route.edges) {
+    closed += e.closed;
+    stops += e.stop;
+  }
+  Json summary;
+  summary["name"] = world.spec.name;
+  summary["seed"] = world.seed;
+  summary["generator_version"] = kVersion;
+  summary["loop_length_m"] = Round(world.loop_length_m, 0.01);
+  summary["landmark_count"] = world.poles.size();
+  summary["landmark_count_by_type"] = by_type;
+  summary["landmarks_within_8m_of_loop"] = near_loop;
+  summary["max_grade"] = Round(world.MaxGrade(), 1e-6);
+  summary["crossing_count"] = world.crossings.size();
+  summary["destination_count"] = world.route.destinations.size();
+  summary["geom_count"] = GeomCount(world);
+  summary["distractor_count_by_type"] = distractors;
+  summary["block_count"] = world.blocks.size();
+  summary["building_count"] = world.buildings.size();
+  summary["pedestrian_count"] = world.pedestrians.size();
+  summary["route_node_count"] = world.route.nodes.size();
+  summary["route_edge_count"] = world.route.edges.size();
+  summary["route_stop_edge_count"] = stops;
+  summary["route_closed_edge_count"] = closed;
+  summary["bounds_m"] = {{"min_x", Round(world.bounds.min().x())}, {"min_y", Round(world.bounds.min().y())},
+                         {"max_x", Round(world.bounds.max().x())}, {"max_y", Round(world.bounds.max().y())}};
+  summary["map_frame"] = {{"utm_zone", world.frame.utm_zone()},
+                          {"hemisphere", world.frame.north() ? "N" : "S"},
+                          {"utm_epsg", world.frame.EpsgCode()},
+                          {"origin_latitude_deg", world.frame.origin().latitude_deg},
+                          {"origin_longitude_deg", world.frame.origin().longitude_deg},
+                          {"origin_easting_m", world.frame.origin_easting_m()},
+                          {"origin_northing_m", world.frame.origin_northing_m()}};
+  summary["spec"] = JsonArchive::ToJson(world.spec);
+  return summary;
+}
+
+}  // namespace sws::worlds

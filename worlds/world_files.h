@@ -1,0 +1,21 @@
+// The files `sws world generate` writes beside world.xml: landmarks.geojson, route.geojson and
+// world.json (see docs/world-files.md for every key).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "worlds/world.h"
+
+namespace sws::worlds {
+
+// A Point per pole: id, type, radius_m, height_m, x_m, y_m, base_elevation_m, surface, ...
+nlohmann::ordered_json LandmarksGeoJson(const World& world);
+// Nodes, directed edges and destinations of the route network, and the loop.
+nlohmann::ordered_json RouteGeoJson(const World& world);
+// Summary figures of the world (world.json).
+nlohmann::ordered_json WorldSummary(const World& world);
+
+// Number of MuJoCo geoms the world's MJCF defines.
+int GeomCount(const World& world);
+
+}  // namespace sws::worlds

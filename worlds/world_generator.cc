@@ -1,0 +1,37 @@
+#include "worlds/world_generator.h"
+
+#include "worlds/buildings.h"
+#include "worlds/ground.h"
+#include "worlds/pedestrians.h"
+#include "worlds/poles.h"
+#include "worlds/route_network.h"
+#include "worlds/street_furniture.h"
+#include "worlds/street_layout.h"
+
+namespace sws::worlds {
+
+World GenerateWorld(const WorldSpec& spec, uint64_t seed) {
+  World world;
+  world.spec = spec;
+  world.seed = seed;
+  world.frame = MapFrame(spec.origin);
+  LayOutStreets(world);
+  BuildGround(world);
+
+  // One stream per stage, so changing one stage never shifts another's draws.
+  const RandomStream root(seed, "world:" + spec.name);
+  RandomStream buildings = root.Derive("buildings");
+  BuildBuildings(world, buildings);
+  RandomStream poles = root.Derive("poles");
+  PlacePoles(world, poles);
+  RandomStream shapes = root.Derive("pole_shapes");
+  for (const Pole& p : world.poles) AppendPoleGeoms(world, p, shapes, world.geoms);
+  RandomStream furniture = root.Derive("furniture");
+  PlaceStreetFurniture(world, furniture);
+  RandomStream pedestrians = root.Derive("pedestrians");
+  PlacePedestrians(world, pedestrians);
+  BuildRouteNetwork(world);
+  return world;
+}
+
+}  // namespace sws::worlds
