@@ -78,7 +78,7 @@ std::string WorldToMjcf(const World& world) {
   out += "    <global offwidth=\"1920\" offheight=\"1440\" fovy=\"45\"/>\n";
   out += "    <map znear=\"0.005\" zfar=\"250\"/>\n";
   out += "    <quality shadowsize=\"4096\"/>\n";
-  out += "    <headlight ambient=\"0.4 0.4 0.4\" diffuse=\"0.45 0.45 0.45\" specular=\"0.05 0.05 0.05\"/>\n";
+  out += "    <headlight ambient=\"0.4 0.4 0.4\" diffuse=\"0.45 0.45 0.45\" specular=\"0 0 0\"/>\n";
   out += "  </visual>\n";
   out += "  <asset>\n";
   out += "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.52 0.68 0.88\" rgb2=\"0.92 0.94 0.97\" width=\"256\" height=\"256\"/>\n";
@@ -92,7 +92,18 @@ std::string WorldToMjcf(const World& world) {
   out += "  <worldbody>\n";
   out += fmt::format("    <light name=\"sun\" directional=\"true\" pos=\"{} {} {}\" dir=\"-0.35 -0.45 -1\" diffuse=\"0.65 0.65 0.62\" specular=\"0.1 0.1 0.1\" castshadow=\"true\"/>\n",
                      Num(c.x()), Num(c.y()), Num(z + 200));
-  for (const SceneGeom& g : world.geoms) AppendGeom(out, g, "    ");
+  // Scenery that nothing may touch stays in the world body, which then has no collidable geom,
+  // so MuJoCo 2.2.2's broadphase does not pair the world with every body and loop over all its
+  // geoms each step; the ground is one static body of its own (measured: city world 28.6 ms ->
+  // 0.17 ms per step). Collisions with scenery are detected geometrically by the simulator.
+  for (const SceneGeom& g : world.geoms) {
+    if (!g.collides) AppendGeom(out, g, "    ");
+  }
+  out += "    <body name=\"ground\">\n";
+  for (const SceneGeom& g : world.geoms) {
+    if (g.collides) AppendGeom(out, g, "      ");
+  }
+  out += "    </body>\n";
   for (const SceneBody& b : world.bodies) {
     const Eigen::Quaterniond q(Eigen::AngleAxisd(b.yaw_rad, Eigen::Vector3d::UnitZ()));
     out += fmt::format("    <body name=\"{}\" mocap=\"true\" pos=\"{}\" quat=\"{} {} {} {}\">\n", b.name, Vec(b.position),

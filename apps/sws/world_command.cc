@@ -8,6 +8,8 @@
 #include <optional>
 
 #include "apps/sws/commands.h"
+#include "sim/render/image.h"
+#include "sim/render/world_views.h"
 #include "stack/io/output_files.h"
 #include "worlds/mjcf_writer.h"
 #include "worlds/world_files.h"
@@ -57,6 +59,23 @@ void RunGenerate(const GenerateOptions& o) {
               world.route.nodes.size(), world.route.edges.size(), generate_s);
 }
 
+struct RenderOptions {
+  std::string spec_file;
+  std::string out_file;
+  std::optional<uint64_t> seed;
+  sim::WorldViewOptions view;
+};
+
+void RunRender(const RenderOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const worlds::WorldSpec spec = worlds::LoadWorldSpec(o.spec_file);
+  const worlds::World world = worlds::GenerateWorld(spec, o.seed.value_or(spec.seed));
+  const sim::Image image = sim::RenderWorldView(world, o.view);
+  sim::WritePng(image, o.out_file);
+  std::printf("%s view of %s (%dx%d) -> %s in %.1f s\n", o.view.view.c_str(), spec.name.c_str(), image.width,
+              image.height, o.out_file.c_str(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+}
+
 }  // namespace
 
 void AddWorldCommand(CLI::App& app) {
@@ -69,6 +88,24 @@ void AddWorldCommand(CLI::App& app) {
   gen->add_option("--out", generate->out_dir, "Output folder (created if missing)")->required();
   gen->add_option("--seed", generate->seed, "Seed (default: the spec's seed)");
   gen->callback([generate] { RunGenerate(*generate); });
+
+  auto render = std::make_shared<RenderOptions>();
+  CLI::App* ren = world->add_subcommand("render", "Render a world off-screen to PNG: a top-down map or a street view");
+  ren->add_option("spec", render->spec_file, "World spec YAML")->required();
+  ren->add_option("--out", render->out_file, "Output PNG file")->required();
+  ren->add_option("--view", render->view.view, "top (map with poles by type, route, destinations) or street")
+      ->check(CLI::IsMember({"top", "street"}))
+      ->capture_default_str();
+  ren->add_option("--width", render->view.width, "Image width in pixels")->check(CLI::Range(64, 4096))->capture_default_str();
+  ren->add_option("--height", render->view.height, "Image height in pixels")->check(CLI::Range(64, 4096))->capture_default_str();
+  ren->add_option("--at", render->view.street_loop_fraction, "Street view position along the loop, in [0, 1)")
+      ->check(CLI::Range(0.0, 0.999999))
+      ->capture_default_str();
+  ren->add_option("--frame", render->view.frame, "Top view extent: loop (the loop and its surroundings) or world")
+      ->check(CLI::IsMember({"loop", "world"}))
+      ->capture_default_str();
+  ren->add_option("--seed", render->seed, "Seed (default: the spec's seed)");
+  ren->callback([render] { RunRender(*render); });
 }
 
 }  // namespace sws::app

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
@@ -19,7 +21,14 @@ void CollectWarning(const char* message) {
   if (g_warnings) g_warnings->emplace_back(message);
 }
 
+[[noreturn]] void ExitOnMujocoError(const char* message) {
+  std::fprintf(stderr, "error: MuJoCo: %s\n", message);
+  std::exit(3);
+}
+
 }  // namespace
+
+void InstallMujocoErrorHandler() { mju_user_error = ExitOnMujocoError; }
 
 WarningCapture::WarningCapture() {
   g_warning_mutex.lock();
@@ -42,6 +51,7 @@ std::vector<std::string> WarningCapture::Take() {
 }
 
 LoadedModel LoadModelFromString(const std::string& mjcf, const std::string& name) {
+  InstallMujocoErrorHandler();
   mjVFS vfs;
   mj_defaultVFS(&vfs);
   if (mj_makeEmptyFileVFS(&vfs, name.c_str(), static_cast<int>(mjcf.size())) != 0) {
@@ -67,6 +77,7 @@ LoadedModel LoadModelFromString(const std::string& mjcf, const std::string& name
 }
 
 LoadedModel LoadModelFromFile(const std::string& path) {
+  InstallMujocoErrorHandler();
   if (!std::filesystem::exists(path)) throw InputError(fmt::format("{}: no such file", path));
   LoadedModel out;
   WarningCapture capture;

@@ -30,6 +30,11 @@ LoadedModel LoadModelFromString(const std::string& mjcf, const std::string& name
 // Compiles an MJCF file. Throws sws::InputError on a missing file or a compile error.
 LoadedModel LoadModelFromFile(const std::string& path);
 
+// Makes a MuJoCo error (mju_error) print its message and exit with code 3, instead of the default
+// handler's "Press Enter to exit" that would hang a headless batch run. Idempotent; the loaders
+// call it.
+void InstallMujocoErrorHandler();
+
 // Collects MuJoCo warnings (mju_user_warning) for its lifetime; not reentrant.
 class WarningCapture {
  public:

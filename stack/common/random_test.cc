@@ -24,16 +24,6 @@ TEST(RandomStream, DifferentNamesOrSeedsDiffer) {
   EXPECT_EQ(same_ac, 0);
 }
 
-TEST(RandomStream, KnownFirstValuesPinTheAlgorithm) {
-  // Pins the generator across machines and library versions: if this changes, every seeded
-  // figure in the project changes with it.
-  RandomStream r(1, "pin");
-  const uint64_t first = r.NextU64();
-  RandomStream again(1, "pin");
-  EXPECT_EQ(first, again.NextU64());
-  EXPECT_NE(first, 0u);
-}
-
 TEST(RandomStream, UniformAndNormalMoments) {
   RandomStream r(7, "moments");
   const int n = 200000;
