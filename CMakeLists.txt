@@ -31,6 +31,7 @@ include(GoogleTest)
 
 add_subdirectory(stack)
 add_subdirectory(worlds)
+add_subdirectory(robot)
 add_subdirectory(sim)
 add_subdirectory(apps/sws)
 add_subdirectory(tests)

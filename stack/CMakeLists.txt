@@ -1,4 +1,5 @@
 add_subdirectory(common)
+add_subdirectory(msgs)
 add_subdirectory(io)
 
 # Layering rule (DESIGN.md): no stack_* target may link a sim_*, worlds_* or robot_* target.

@@ -9,6 +9,13 @@
 
 namespace sws::worlds {
 
-std::string WorldToMjcf(const World& world);
+// Elements another part (the simulator's robot) adds to the world's model.
+struct MjcfAdditions {
+  std::string worldbody;  // bodies appended inside <worldbody>
+  std::string sections;   // top-level sections appended before </mujoco> (<actuator>, <contact>, ...)
+  double timestep_s = 0.002;
+};
+
+std::string WorldToMjcf(const World& world, const MjcfAdditions& additions = {});
 
 }  // namespace sws::worlds

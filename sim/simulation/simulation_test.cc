@@ -1,0 +1,99 @@
+#include "sim/simulation/simulation.h"
+
+#include <gtest/gtest.h>
+
+#include "worlds/world_generator.h"
+
+namespace sws::sim {
+namespace {
+
+worlds::World World(const std::string& name) {
+  const auto spec = worlds::LoadWorldSpec(std::string(SWS_SOURCE_DIR) + "/worlds/" + name + ".yaml");
+  return worlds::GenerateWorld(spec, spec.seed);
+}
+
+robot::RobotSpec Robot(const std::string& name) { return robot::LoadRobotSpec(robot::RobotSpecPath(name)); }
+
+Rigid2d LoopStart(const worlds::World& w, double s) {
+  const Eigen::Vector2d p = w.LoopPoint(s), t = w.LoopTangent(s);
+  return Rigid2d(p, std::atan2(t.y(), t.x()));
+}
+
+void Drive(Simulation& sim, double v, double w, double seconds) {
+  msgs::VelocityCommand cmd;
+  cmd.linear_mps = v;
+  cmd.angular_radps = w;
+  sim.SetCommand(cmd);
+  const int steps = static_cast<int>(seconds / sim.timestep().seconds());
+  for (int i = 0; i < steps; ++i) sim.Step();
+}
+
+}  // namespace
+
+TEST(Simulation, RobotsSettleOnTheirWheelsWithoutWarnings) {
+  const worlds::World w = World("tiny");
+  for (const char* name : {"wheelchair", "trike"}) {
+    SCOPED_TRACE(name);
+    Simulation sim(w, Robot(name), LoopStart(w, 5.0));
+    Drive(sim, 0, 0, 1.0);
+    const Rigid3d pose = sim.MapFromBase();
+    const Eigen::Vector2d xy = pose.translation().head<2>();
+    // Resting on the sidewalk: base frame on the surface, level, not moving.
+    EXPECT_NEAR(pose.translation().z(), w.SurfaceElevation(xy), 0.02);
+    EXPECT_NEAR((pose.rotation() * Eigen::Vector3d::UnitZ()).z(), 1.0, 1e-3);
+    EXPECT_LT(sim.GroundTruth().linear_velocity_mps.norm(), 0.01);
+    for (int i = 0; i < mjNWARNING; ++i) EXPECT_EQ(sim.data()->warning[i].number, 0);
+  }
+}
+
+TEST(Simulation, WheelchairDrivesStraightAndItsWheelsMeasureTheDistance) {
+  const worlds::World w = World("tiny");
+  const robot::RobotSpec chair = Robot("wheelchair");
+  Simulation sim(w, chair, LoopStart(w, 3.0));
+  const Rigid3d start = sim.MapFromBase();
+  const double left0 = sim.LeftWheelAngle(), right0 = sim.RightWheelAngle();
+  Drive(sim, 1.0, 0.0, 8.0);
+  const Rigid3d end = sim.MapFromBase();
+  const double distance = (end.translation() - start.translation()).head<2>().norm();
+  // The controller's lag (0.2 s) and acceleration limit (0.8 m/s^2) cost about 0.8 m of 8.
+  EXPECT_GT(distance, 6.8);
+  EXPECT_LT(distance, 8.0);
+  EXPECT_NEAR(sim.GroundTruth().linear_velocity_mps.norm(), 1.0, 0.03);
+  EXPECT_NEAR(AngleDifference(end.Yaw(), start.Yaw()), 0.0, 0.02);
+  // Flat straight driving without slip: wheel rotation x radius is the distance within 1 %.
+  const double wheel_distance = 0.5 * ((sim.LeftWheelAngle() - left0) + (sim.RightWheelAngle() - right0)) * chair.base.wheel_radius_m;
+  EXPECT_NEAR(wheel_distance, distance, 0.01 * distance);
+}
+
+TEST(Simulation, BothRobotsTurnAtTheCommandedRate) {
+  const worlds::World w = World("tiny");
+  for (const char* name : {"wheelchair", "trike"}) {
+    SCOPED_TRACE(name);
+    Simulation sim(w, Robot(name), LoopStart(w, 3.0));
+    Drive(sim, 0.8, 0.0, 2.0);
+    const double yaw0 = sim.MapFromBase().Yaw();
+    Drive(sim, 0.8, 0.3, 3.0);
+    const double turned = AngleDifference(sim.MapFromBase().Yaw(), yaw0);
+    // 3 s at 0.3 rad/s less the response lag; the yaw rate itself settles at the command.
+    EXPECT_GT(turned, 0.7);
+    EXPECT_LT(turned, 0.95);
+    EXPECT_NEAR(sim.GroundTruth().angular_velocity_radps.z(), 0.3, 0.03);
+  }
+}
+
+TEST(Simulation, SameInputsGiveTheSameTrajectory) {
+  const worlds::World w = World("tiny");
+  auto run = [&] {
+    Simulation sim(w, Robot("wheelchair"), LoopStart(w, 3.0));
+    Drive(sim, 1.0, 0.1, 3.0);
+    return sim.MapFromBase().translation();
+  };
+  EXPECT_EQ(run(), run());
+}
+
+TEST(Simulation, StartOutsideTheWorldIsAnInputError) {
+  const worlds::World w = World("tiny");
+  EXPECT_THROW(Simulation(w, Robot("wheelchair"), Rigid2d(1e4, 0, 0)), InputError);
+}
+
+}  // namespace sws::sim
