@@ -1,4 +1,6 @@
 add_subdirectory(model)
 add_subdirectory(vehicle)
 add_subdirectory(simulation)
+add_subdirectory(driving)
+add_subdirectory(sensors)
 add_subdirectory(render)

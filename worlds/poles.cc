@@ -84,6 +84,10 @@ class PolePlacer {
     p.base_elevation_m = world_.SurfaceElevation(p.position);
     p.surface = Surface(type);
     p.curb_side = run.curb_side;
+    if (type == PoleType::kTree) {
+      p.crown_radius_m = stream.Uniform(1.8, 3.2);
+      p.crown_half_height_m = stream.Uniform(1.5, 2.5);
+    }
     world_.poles.push_back(p);
     return true;
   }
@@ -126,7 +130,7 @@ void PlacePoles(World& world, RandomStream& random) {
   placer.Place(world.spec.loop.polygon_m.empty() ? CurbRuns(world) : PathRuns(world));
 }
 
-void AppendPoleGeoms(const World& world, const Pole& p, RandomStream& random, std::vector<SceneGeom>& geoms) {
+void AppendPoleGeoms(const World& world, const Pole& p, std::vector<SceneGeom>& geoms) {
   const std::string id = fmt::format("pole_{:04d}", p.id);
   const Eigen::Vector3d base(p.position.x(), p.position.y(), p.base_elevation_m);
   // Facing: the street side of the pole's curb, or +x on custom paths.
@@ -137,7 +141,7 @@ void AppendPoleGeoms(const World& world, const Pole& p, RandomStream& random, st
   switch (p.type) {
     case PoleType::kTree: {
       geoms.push_back(UprightCylinder(id + "_trunk", base, p.radius_m, p.height_m, kGroupLandmark, "bark"));
-      const double r_xy = random.Uniform(1.8, 3.2), r_z = random.Uniform(1.5, 2.5);
+      const double r_xy = p.crown_radius_m, r_z = p.crown_half_height_m;
       SceneGeom crown;
       crown.name = id + "_crown";
       crown.shape = GeomShape::kEllipsoid;

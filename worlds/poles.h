@@ -15,6 +15,6 @@ namespace sws::worlds {
 void PlacePoles(World& world, RandomStream& random);
 
 // Geoms of one pole (shaft first), appended to `geoms`.
-void AppendPoleGeoms(const World& world, const Pole& pole, RandomStream& random, std::vector<SceneGeom>& geoms);
+void AppendPoleGeoms(const World& world, const Pole& pole, std::vector<SceneGeom>& geoms);
 
 }  // namespace sws::worlds

@@ -58,6 +58,8 @@ struct Pole {
   int curb_side = -1;   // index into World::curb_sides, -1 on a custom path
   bool bagged = false;  // a parking meter covered by a bag
   bool bike_chained = false;
+  double crown_radius_m = 0.0;       // trees: horizontal radius of the crown (GPS multipath)
+  double crown_half_height_m = 0.0;  // trees: vertical half-axis of the crown
 };
 
 enum class DistractorType {

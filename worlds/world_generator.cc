@@ -24,8 +24,7 @@ World GenerateWorld(const WorldSpec& spec, uint64_t seed) {
   BuildBuildings(world, buildings);
   RandomStream poles = root.Derive("poles");
   PlacePoles(world, poles);
-  RandomStream shapes = root.Derive("pole_shapes");
-  for (const Pole& p : world.poles) AppendPoleGeoms(world, p, shapes, world.geoms);
+  for (const Pole& p : world.poles) AppendPoleGeoms(world, p, world.geoms);
   RandomStream furniture = root.Derive("furniture");
   PlaceStreetFurniture(world, furniture);
   RandomStream pedestrians = root.Derive("pedestrians");
