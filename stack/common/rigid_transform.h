@@ -43,8 +43,11 @@ class Rigid2d {
 class Rigid3d {
  public:
   Rigid3d() = default;
+  // Normalizes `rotation` unless it is already unit to rounding (so a unit quaternion read back
+  // from a log or a model keeps its exact coefficients).
   Rigid3d(const Eigen::Vector3d& translation, const Eigen::Quaterniond& rotation)
-      : translation_(translation), rotation_(rotation.normalized()) {}
+      : translation_(translation),
+        rotation_(std::abs(rotation.squaredNorm() - 1.0) <= 1e-15 ? rotation : rotation.normalized()) {}
   static Rigid3d Identity() { return {}; }
   static Rigid3d FromTranslation(const Eigen::Vector3d& t) {
     return Rigid3d(t, Eigen::Quaterniond::Identity());
