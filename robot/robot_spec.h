@@ -239,6 +239,10 @@ struct RobotSpec {
   }
 };
 
+// Channel (and mount site) names of the i-th IMU and GPS receiver: "imu", "imu1", ...; "gps", ...
+inline std::string ImuChannel(size_t i) { return i == 0 ? "imu" : "imu" + std::to_string(i); }
+inline std::string GpsChannel(size_t i) { return i == 0 ? "gps" : "gps" + std::to_string(i); }
+
 // Loads a robot spec strictly; throws InputError naming file, line and key.
 RobotSpec LoadRobotSpec(const std::filesystem::path& file);
 // Resolves "wheelchair" / "trike" to robot/<name>.yaml under the source tree, or a path.

@@ -1,15 +1,22 @@
 #!/usr/bin/env bash
-# The main job: set up, build, generate the paper's test area (worlds/lehigh_loop.yaml), render a
-# top-down map and a street view of it, and say where everything is.
+# The main job: set up, build, generate the paper's test area (worlds/lehigh_loop.yaml) and
+# render it, record a short wheelchair drive with every sensor on, render a clip of it with its
+# lidar hits, and say where everything is.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh sws
 out=out/main_job
 mkdir -p "$out"
+sws=build/bin/sws
 echo
-build/bin/sws world generate worlds/lehigh_loop.yaml --out "$out/lehigh_loop"
-build/bin/sws world render worlds/lehigh_loop.yaml --view top --out "$out/lehigh_loop_top.png"
-build/bin/sws world render worlds/lehigh_loop.yaml --view street --out "$out/lehigh_loop_street.png"
+$sws world generate worlds/lehigh_loop.yaml --out "$out/lehigh_loop"
+$sws world render worlds/lehigh_loop.yaml --view top --out "$out/lehigh_loop_top.png"
+$sws world render worlds/lehigh_loop.yaml --view street --out "$out/lehigh_loop_street.png"
+echo
+# Destination 9 (STEPS, Packard Avenue) to 7 (Mudd): about 140 m along Packard Avenue.
+$sws sim record --world worlds/lehigh_loop.yaml --robot wheelchair --route 9:7 --seed 1 --out "$out/wheelchair_9_to_7.swslog"
+$sws log info "$out/wheelchair_9_to_7.swslog" | tail -n 11
+$sws clip "$out/wheelchair_9_to_7.swslog" --out "$out/wheelchair_9_to_7.mp4" --camera chase --overlay lidar --duration 40
 cat <<MSG
 
 Paper (section 6): loop ~944 m, 187 poles, ~8.5 % grades, 6 street crossings, 10 destinations.
@@ -17,4 +24,6 @@ World files:   $out/lehigh_loop/  (world.xml for MuJoCo, landmarks.geojson and r
                QGIS/GDAL, world.json summary: see docs/world-files.md)
 Pictures:      $out/lehigh_loop_top.png  (map: poles by type, route, stops, destinations)
                $out/lehigh_loop_street.png  (street view from the loop)
+Run log:       $out/wheelchair_9_to_7.swslog  (SQLite; docs/log-format.md; sws log info)
+Clip:          $out/wheelchair_9_to_7.mp4  (chase camera, lidar hits in red)
 MSG

@@ -8,7 +8,7 @@ packages=(
   # toolchain
   build-essential cmake ninja-build ccache pkg-config git
   # simulation and rendering
-  libmujoco-dev libqhull-dev libosmesa6-dev
+  libmujoco-dev libqhull-dev libosmesa6-dev ffmpeg
   # math, geodesy
   libeigen3-dev libgeographiclib-dev
   # configuration, command line, logging, data

@@ -8,3 +8,5 @@ add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inp
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_generate_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/generate_test.sh $<TARGET_FILE:sws>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_record_log_clip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/record_test.sh $<TARGET_FILE:sws>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

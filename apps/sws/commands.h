@@ -8,5 +8,9 @@
 namespace sws::app {
 
 void AddWorldCommand(CLI::App& app);
+void AddSimCommand(CLI::App& app);
+void AddLogCommand(CLI::App& app);
+void AddClipCommand(CLI::App& app);
+void AddBenchCommand(CLI::App& app);
 
 }  // namespace sws::app

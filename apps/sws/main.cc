@@ -19,6 +19,10 @@ int main(int argc, char** argv) {
   });
   spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
   sws::app::AddWorldCommand(app);
+  sws::app::AddSimCommand(app);
+  sws::app::AddLogCommand(app);
+  sws::app::AddClipCommand(app);
+  sws::app::AddBenchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

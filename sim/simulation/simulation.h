@@ -21,7 +21,7 @@
 namespace sws::sim {
 
 struct SimulationConfig {
-  double timestep_s = 0.002;
+  double timestep_s = 0.004;  // 250 Hz: stable for both robots, half the cost of 500 Hz
   double settle_s = 0.5;  // physics run before time zero so the robot rests on its wheels
 
   template <class A>

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/simulation/collision_monitor.h"
 #include "worlds/world_generator.h"
 
 namespace sws::sim {
@@ -94,6 +95,35 @@ TEST(Simulation, SameInputsGiveTheSameTrajectory) {
 TEST(Simulation, StartOutsideTheWorldIsAnInputError) {
   const worlds::World w = World("tiny");
   EXPECT_THROW(Simulation(w, Robot("wheelchair"), Rigid2d(1e4, 0, 0)), InputError);
+}
+
+TEST(CollisionMonitor, CountsContactsWithPolesBuildingsAndPedestriansOnce) {
+  const worlds::World w = World("tiny");
+  const robot::RobotSpec chair = Robot("wheelchair");
+  CollisionMonitor monitor(w, chair.base);
+  // On the loop, clear of everything: no contact.
+  const Rigid2d clear = LoopStart(w, 3.0);
+  EXPECT_EQ(monitor.Check(Rigid3d::FromTranslation({clear.translation().x(), clear.translation().y(), 0}), 0.0), 0)
+      << (monitor.events().empty() ? "" : monitor.events().front().object);
+  // Standing on a pole: one contact, counted once however long it lasts.
+  const worlds::Pole& pole = w.poles.front();
+  const Rigid3d on_pole = Rigid3d::FromTranslation({pole.position.x() + 0.3, pole.position.y(), 0});
+  EXPECT_GE(monitor.Check(on_pole, 1.0), 1);
+  monitor.Check(on_pole, 1.1);
+  ASSERT_EQ(monitor.events().size(), 1u);
+  EXPECT_EQ(monitor.events()[0].object.rfind("pole 0", 0), 0u) << monitor.events()[0].object;
+  // Inside a building.
+  const Eigen::Vector2d b = w.buildings.front().footprint.center();
+  EXPECT_GE(monitor.Check(Rigid3d::FromTranslation({b.x(), b.y(), 0}), 2.0), 1);
+  EXPECT_EQ(monitor.events().back().object, "building 0");
+  // A walking pedestrian, where it is at t.
+  for (const worlds::Pedestrian& p : w.pedestrians) {
+    if (!p.walking) continue;
+    const Eigen::Vector2d at = p.PositionAt(50.0);
+    monitor.Check(Rigid3d::FromTranslation({at.x(), at.y(), 0}), 50.0);
+    EXPECT_EQ(monitor.events().back().object, "pedestrian " + std::to_string(p.id));
+    break;
+  }
 }
 
 }  // namespace sws::sim

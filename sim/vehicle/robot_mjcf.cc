@@ -94,8 +94,8 @@ worlds::MjcfAdditions RobotMjcf(const robot::RobotSpec& spec, const Rigid3d& map
   }
   for (const auto& l : spec.lidars) w += Site(l.name, l.mount);
   for (const auto& c : spec.tof_cameras) w += Site(c.name, c.mount);
-  for (size_t i = 0; i < spec.imus.size(); ++i) w += Site(fmt::format("imu{}", i), spec.imus[i].mount);
-  for (size_t i = 0; i < spec.gps.size(); ++i) w += Site(fmt::format("gps{}", i), spec.gps[i].mount);
+  for (size_t i = 0; i < spec.imus.size(); ++i) w += Site(robot::ImuChannel(i), spec.imus[i].mount);
+  for (size_t i = 0; i < spec.gps.size(); ++i) w += Site(robot::GpsChannel(i), spec.gps[i].mount);
   w += "    </body>\n";
 
   // Motors: velocity servos with a torque limit, so grades slow the robot and wheels can slip.

@@ -1,0 +1,35 @@
+// sws sim record
+#include <cstdio>
+#include <memory>
+
+#include "apps/sws/commands.h"
+#include "apps/sws/progress_bar.h"
+#include "scenarios/record_run.h"
+
+namespace sws::app {
+
+void AddSimCommand(CLI::App& app) {
+  CLI::App* sim = app.add_subcommand("sim", "Simulate robots in worlds");
+  sim->require_subcommand(1);
+  auto o = std::make_shared<scenarios::RecordOptions>();
+  CLI::App* rec = sim->add_subcommand("record", "Drive a robot around a world with every sensor on; write a .swslog");
+  rec->add_option("--world", o->world_file, "World spec YAML")->required();
+  rec->add_option("--robot", o->robot, "trike, wheelchair, or a robot YAML")->required();
+  rec->add_option("--route", o->route, "loop, or A:B between destination numbers or names")->capture_default_str();
+  rec->add_option("--laps", o->laps, "Laps of the loop")->check(CLI::Range(1, 1000))->capture_default_str();
+  rec->add_flag("--reverse", o->reverse, "Drive the loop clockwise (or the route backwards)");
+  rec->add_option("--seed", o->seed, "Seed of sensor noise and the driver")->required();
+  rec->add_option("--out", o->out, "Output log (.swslog); written only when complete")->required();
+  rec->callback([o] {
+    scenarios::RecordResult r;
+    {
+      ProgressBar bar("record", "m");
+      r = scenarios::RecordRun(*o, [&](double done, double total) { bar.Update(done, total); });
+    }
+    std::printf("recorded %.0f s (%.0f m) of %s in %.1f s -> %s\n", r.sim_s, r.distance_m, o->robot.c_str(), r.wall_s,
+                o->out.string().c_str());
+    std::printf("%s\n", r.ToJson().dump().c_str());
+  });
+}
+
+}  // namespace sws::app

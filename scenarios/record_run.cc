@@ -1,0 +1,95 @@
+#include "scenarios/record_run.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+
+#include "robot/backends/sim/sim_backend.h"
+#include "scenarios/log_recorder.h"
+#include "sim/simulation/collision_monitor.h"
+#include "stack/common/error.h"
+#include "stack/common/version.h"
+#include "worlds/world_generator.h"
+
+namespace sws::scenarios {
+
+nlohmann::ordered_json RecordResult::ToJson() const {
+  return {{"sim_s", sim_s},        {"wall_s", wall_s}, {"real_time_factor", real_time_factor},
+          {"distance_m", distance_m}, {"bytes", bytes},   {"messages", messages}, {"collisions", collisions}};
+}
+
+RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, double)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const worlds::WorldSpec spec = worlds::LoadWorldSpec(o.world_file);
+  const robot::RobotSpec robot = robot::LoadRobotSpec(robot::RobotSpecPath(o.robot));
+  if (o.laps < 1) throw InputError(fmt::format("--laps: {} is not a positive number of laps", o.laps));
+  const worlds::World world = worlds::GenerateWorld(spec, spec.seed);
+
+  sim::DrivePath path;
+  if (o.route == "loop") {
+    path = sim::LoopPath(world, o.laps, o.reverse);
+  } else {
+    const size_t colon = o.route.find(':');
+    if (colon == std::string::npos) throw InputError(fmt::format("--route: '{}' is neither 'loop' nor 'A:B'", o.route));
+    path = sim::DestinationPath(world, o.route.substr(0, colon), o.route.substr(colon + 1));
+    if (o.reverse) std::reverse(path.points.begin(), path.points.end());
+  }
+
+  io::LogMetadata meta;
+  meta.world = spec.name;
+  meta.robot = robot.name;
+  meta.seed = o.seed;
+  meta.software_version = kVersion;
+  meta.created_by = "sws sim record";
+  meta.sensor_configs = SensorConfigs(robot);
+  meta.extra = {{"route", o.route},
+                {"laps", std::to_string(o.laps)},
+                {"reverse", o.reverse ? "true" : "false"},
+                {"world_seed", std::to_string(spec.seed)},
+                {"world_spec", JsonArchive::ToJson(spec).dump()}};
+  io::LogWriter log(o.out, meta);
+  LogRecorder recorder(log, robot);
+
+  robot::SimBackend backend(world, robot, path.StartPose(), o.seed, o.simulation);
+  backend.SetTap(&recorder);
+  sim::RouteDriver driver(path, o.driver, RandomStream(o.seed, "route_driver"));
+  const Duration control_period = Duration::Seconds(1.0 / o.control_rate_hz);
+  sim::CollisionMonitor collisions(world, robot.base);
+  RecordResult result;
+  Eigen::Vector3d last = backend.simulation().MapFromBase().translation();
+  int64_t ticks = 0;
+  while (!driver.done()) {
+    if (backend.Now().seconds() > o.max_sim_s) {
+      throw InputError(fmt::format("the drive did not finish within {} s of simulated time", o.max_sim_s));
+    }
+    const Rigid3d pose = backend.simulation().MapFromBase();
+    backend.Base()->Send(driver.Command(pose, backend.Now(), control_period.seconds()));
+    backend.AdvanceTo(backend.Now() + control_period);
+    const Eigen::Vector3d now = backend.simulation().MapFromBase().translation();
+    result.distance_m += (now - last).norm();
+    collisions.Check(backend.simulation().MapFromBase(), backend.Now().seconds());
+    last = now;
+    // Drain the driver queues: the recorder has everything already.
+    for (const std::string& c : backend.LaserChannels()) while (backend.Laser(c)->Next()) {}
+    for (const std::string& c : backend.DepthChannels()) while (backend.Depth(c)->Next()) {}
+    while (backend.Encoders()->Next()) {}
+    if (backend.Imu()) while (backend.Imu()->Next()) {}
+    if (backend.Gps()) while (backend.Gps()->Next()) {}
+    if (backend.NoddingServo()) while (backend.NoddingServo()->Next()) {}
+    while (backend.GroundTruth()->Next()) {}
+    if (progress && ++ticks % 25 == 0) progress(driver.progress_m(), driver.total_m());
+  }
+  result.sim_s = backend.Now().seconds();
+  result.collisions = static_cast<int>(collisions.events().size());
+  for (const sim::CollisionEvent& e : collisions.events()) spdlog::info("collision at {:.1f} s with {}", e.time_s, e.object);
+  result.messages = log.message_count();
+  log.Finish();
+  result.bytes = static_cast<int64_t>(std::filesystem::file_size(o.out));
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.real_time_factor = result.sim_s / result.wall_s;
+  if (progress) progress(driver.total_m(), driver.total_m());
+  return result;
+}
+
+}  // namespace sws::scenarios

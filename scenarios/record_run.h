@@ -1,0 +1,45 @@
+// Recording a drive: a robot driven by the route driver around a world's loop (or from one
+// destination to another) with every sensor on, written to a .swslog. What `sws sim record` runs.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "sim/driving/route_driver.h"
+#include "sim/simulation/simulation.h"
+
+namespace sws::scenarios {
+
+struct RecordOptions {
+  std::filesystem::path world_file;
+  std::string robot = "wheelchair";  // name or robot YAML path
+  std::string route = "loop";        // "loop" or "A:B" (destination numbers or names)
+  int laps = 1;
+  bool reverse = false;
+  uint64_t seed = 1;
+  std::filesystem::path out;
+  double max_sim_s = 7200.0;  // safety stop
+  double control_rate_hz = 50.0;
+  sim::RouteDriverConfig driver;
+  sim::SimulationConfig simulation;
+};
+
+struct RecordResult {
+  double sim_s = 0.0;
+  double wall_s = 0.0;
+  double real_time_factor = 0.0;
+  double distance_m = 0.0;  // ground-truth path length
+  int64_t bytes = 0;
+  int64_t messages = 0;
+  int collisions = 0;  // contacts with scenery or pedestrians (the driver does not avoid people)
+  nlohmann::ordered_json ToJson() const;
+};
+
+// Runs the drive and writes the log (atomically: it appears only when complete). `progress`
+// is called now and then with (distance driven, distance to drive). Throws InputError for bad
+// options (unknown robot or destination, no route, unwritable output).
+RecordResult RecordRun(const RecordOptions& options, const std::function<void(double, double)>& progress = {});
+
+}  // namespace sws::scenarios
