@@ -16,7 +16,8 @@ namespace sws::scenarios {
 
 nlohmann::ordered_json RecordResult::ToJson() const {
   return {{"sim_s", sim_s},        {"wall_s", wall_s}, {"real_time_factor", real_time_factor},
-          {"distance_m", distance_m}, {"bytes", bytes},   {"messages", messages}, {"collisions", collisions}};
+          {"distance_m", distance_m}, {"bytes", bytes},   {"messages", messages}, {"collisions", collisions},
+          {"pedestrian_contacts", pedestrian_contacts}};
 }
 
 RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, double)>& progress) {
@@ -53,7 +54,7 @@ RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, 
 
   robot::SimBackend backend(world, robot, path.StartPose(), o.seed, o.simulation);
   backend.SetTap(&recorder);
-  sim::RouteDriver driver(path, o.driver, RandomStream(o.seed, "route_driver"));
+  sim::RouteDriver driver(path, o.driver, RandomStream(o.seed, "route_driver"), &world, robot.base.width_m / 2);
   const Duration control_period = Duration::Seconds(1.0 / o.control_rate_hz);
   sim::CollisionMonitor collisions(world, robot.base);
   RecordResult result;
@@ -81,8 +82,11 @@ RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, 
     if (progress && ++ticks % 25 == 0) progress(driver.progress_m(), driver.total_m());
   }
   result.sim_s = backend.Now().seconds();
-  result.collisions = static_cast<int>(collisions.events().size());
-  for (const sim::CollisionEvent& e : collisions.events()) spdlog::info("collision at {:.1f} s with {}", e.time_s, e.object);
+  for (const sim::CollisionEvent& e : collisions.events()) {
+    const bool pedestrian = e.object.rfind("pedestrian", 0) == 0;
+    (pedestrian ? result.pedestrian_contacts : result.collisions) += 1;
+    spdlog::info("collision at {:.1f} s with {}", e.time_s, e.object);
+  }
   result.messages = log.message_count();
   log.Finish();
   result.bytes = static_cast<int64_t>(std::filesystem::file_size(o.out));

@@ -33,7 +33,8 @@ struct RecordResult {
   double distance_m = 0.0;  // ground-truth path length
   int64_t bytes = 0;
   int64_t messages = 0;
-  int collisions = 0;  // contacts with scenery or pedestrians (the driver does not avoid people)
+  int collisions = 0;           // contacts with scenery: poles, buildings, benches, bikes, posts
+  int pedestrian_contacts = 0;  // pedestrians walking into the robot (they follow fixed paths)
   nlohmann::ordered_json ToJson() const;
 };
 

@@ -38,7 +38,7 @@ void AddBench(World& world, const CurbSide& side, double s, int id) {
     world.geoms.push_back(UprightBox(fmt::format("{}_leg{}", n, e < 0 ? 0 : 1), base + d3 * e + Eigen::Vector3d(0, 0, 0.21),
                                      {0.03, 0.22, 0.21}, yaw, kGroupStructure, "dark_metal"));
   }
-  world.distractors.push_back({DistractorType::kBench, c, -1});
+  world.distractors.push_back({DistractorType::kBench, c, -1, yaw, 1.8, 0.5});
 }
 
 // A bike leaning on the sidewalk side of a pole, parallel to the curb.
@@ -91,7 +91,7 @@ void AddBike(World& world, const Pole& pole, int id) {
   bar.orientation = wheel_axis;
   bar.size = {0.015, 0.28, 0};
   world.geoms.push_back(bar);
-  world.distractors.push_back({DistractorType::kBike, c, pole.id});
+  world.distractors.push_back({DistractorType::kBike, c, pole.id, std::atan2(dir.y(), dir.x()), 1.75, 0.6});
 }
 
 void AddBag(World& world, Pole& pole) {

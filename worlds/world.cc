@@ -96,6 +96,23 @@ Eigen::Vector2d World::LoopPoint(double s_m) const { return PointOnClosedPolylin
 
 Eigen::Vector2d World::LoopTangent(double s_m) const { return TangentOnClosedPolyline(loop, loop_length_m, s_m); }
 
+std::vector<FootprintCircle> SidewalkObstacles(const World& world) {
+  std::vector<FootprintCircle> out;
+  for (const Pole& p : world.poles) out.push_back({p.position, p.radius_m, "pole " + std::to_string(p.id) + " (" + PoleTypeName(p.type) + ")"});
+  for (const Distractor& d : world.distractors) {
+    if (d.length_m <= 0) continue;
+    // Circles of the footprint's width along its length.
+    const Eigen::Vector2d axis(std::cos(d.yaw_rad), std::sin(d.yaw_rad));
+    const double r = d.width_m / 2;
+    const int n = std::max(1, static_cast<int>(std::ceil(d.length_m / d.width_m)));
+    for (int k = 0; k < n; ++k) {
+      const double along = (n == 1) ? 0.0 : -d.length_m / 2 + r + (d.length_m - 2 * r) * k / (n - 1);
+      out.push_back({d.position + axis * along, r, DistractorTypeName(d.type)});
+    }
+  }
+  return out;
+}
+
 double World::MaxGrade() const {
   double max_grade = 0.0;
   const auto& xk = terrain.x_knots();

@@ -84,7 +84,19 @@ struct Distractor {
   DistractorType type = DistractorType::kFacadeCorner;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   int pole_id = -1;  // the pole a bike is chained to or a bag covers
+  double yaw_rad = 0.0;     // benches and bikes: direction of their long axis
+  double length_m = 0.0;    // benches and bikes: footprint along yaw (0: a point)
+  double width_m = 0.0;     // ... and across it
 };
+
+// Circles covering the ground footprint of what stands on a sidewalk and can be run into: poles,
+// benches, bikes (static; pedestrians move and are added at a time by the caller).
+struct FootprintCircle {
+  Eigen::Vector2d center;
+  double radius_m;
+  std::string name;
+};
+
 
 struct Building {
   AlignedBox2d footprint;
@@ -192,5 +204,7 @@ struct World {
   // Largest terrain grade (rise over run) anywhere in the world.
   double MaxGrade() const;
 };
+
+std::vector<FootprintCircle> SidewalkObstacles(const World& world);
 
 }  // namespace sws::worlds

@@ -79,9 +79,11 @@ DrivePath DestinationPath(const worlds::World& world, const std::string& from, c
   return p;
 }
 
-RouteDriver::RouteDriver(DrivePath path, const RouteDriverConfig& config, RandomStream random)
-    : path_(std::move(path)), config_(config), random_(std::move(random)) {
+RouteDriver::RouteDriver(DrivePath path, const RouteDriverConfig& config, RandomStream random, const worlds::World* world,
+                         double half_width_m)
+    : path_(std::move(path)), config_(config), random_(std::move(random)), world_(world), half_width_(half_width_m) {
   SWS_CHECK(path_.points.size() >= 2, "a drive path needs two points");
+  if (world_) obstacles_ = worlds::SidewalkObstacles(*world_);
   length_ = path_.Length();
   total_ = path_.closed ? length_ * path_.laps : length_;
 }
@@ -89,6 +91,46 @@ RouteDriver::RouteDriver(DrivePath path, const RouteDriverConfig& config, Random
 double RouteDriver::Curvature(double s) const {
   const Eigen::Vector2d t0 = path_.TangentAt(s), t1 = path_.TangentAt(s + 3.0);
   return std::abs(std::atan2(t0.x() * t1.y() - t0.y() * t1.x(), t0.dot(t1))) / 3.0;
+}
+
+double RouteDriver::ClearOffset(const Eigen::Vector2d& xy, double t_s, double wanted, bool* wait) const {
+  *wait = false;
+  if (!world_) return wanted;
+  // What lies within 6 m ahead: its arc position and signed sideways offset from the path.
+  struct Ahead {
+    double lateral, radius;
+    bool pedestrian;
+  };
+  std::vector<Ahead> ahead;
+  auto consider = [&](const Eigen::Vector2d& c, double r, bool pedestrian) {
+    if ((c - xy).norm() > 7.0) return;
+    double best = 1e9, best_s = s_;
+    for (double ds = -0.5; ds <= 6.0; ds += 0.1) {
+      const double d = (path_.PointAt(s_ + ds) - c).norm();
+      if (d < best) best = d, best_s = s_ + ds;
+    }
+    if (best_s <= s_ - 0.5 + 1e-9 || best_s >= s_ + 6.0 - 1e-9) return;  // behind, or beyond the window
+    const Eigen::Vector2d t = path_.TangentAt(best_s);
+    const Eigen::Vector2d rel = c - path_.PointAt(best_s);
+    ahead.push_back({t.x() * rel.y() - t.y() * rel.x(), r, pedestrian});
+  };
+  for (const worlds::FootprintCircle& o : obstacles_) consider(o.center, o.radius_m, false);
+  for (const worlds::Pedestrian& p : world_->pedestrians) consider(p.PositionAt(t_s), p.radius_m, true);
+  auto blocked_by = [&](double d, bool pedestrians_only) {
+    for (const Ahead& a : ahead) {
+      if (pedestrians_only && !a.pedestrian) continue;
+      if (std::abs(a.lateral - d) < half_width_ + a.radius + config_.clearance_m) return true;
+    }
+    return false;
+  };
+  double best = wanted, best_cost = 1e9;
+  for (double d = -config_.max_dodge_m; d <= config_.max_dodge_m + 1e-9; d += 0.05) {
+    if (!blocked_by(d, false) && std::abs(d - wanted) < best_cost) best = d, best_cost = std::abs(d - wanted);
+  }
+  if (best_cost < 1e9) return best;
+  // Every offset is blocked: wait if a person is in the way, else keep the path (a squeeze).
+  if (blocked_by(wanted, true)) *wait = true;
+  return wanted;
 }
 
 msgs::VelocityCommand RouteDriver::Command(const Rigid3d& map_from_base, Time t, double dt) {
@@ -111,10 +153,14 @@ msgs::VelocityCommand RouteDriver::Command(const Rigid3d& map_from_base, Time t,
   speed_offset_ = OrnsteinUhlenbeck(speed_offset_, config_.speed_sigma_mps, config_.speed_correlation_s, dt, random_);
   lateral_ = OrnsteinUhlenbeck(lateral_, config_.lateral_sigma_m, config_.lateral_correlation_s, dt, random_);
 
-  // Look-ahead point, shifted sideways by the wander.
+  // Steer around what is ahead, moving sideways at most 0.5 m/s.
+  bool wait = false;
+  const double offset = ClearOffset(xy, t.seconds(), lateral_ + dodge_, &wait);
+  dodge_ += std::clamp(offset - (lateral_ + dodge_), -0.5 * dt, 0.5 * dt);
+  // Look-ahead point, shifted sideways by the wander and the dodge.
   const double s_look = s_ + config_.lookahead_m;
   const Eigen::Vector2d tangent = path_.TangentAt(s_look);
-  const Eigen::Vector2d target = path_.PointAt(s_look) + Eigen::Vector2d(-tangent.y(), tangent.x()) * lateral_;
+  const Eigen::Vector2d target = path_.PointAt(s_look) + Eigen::Vector2d(-tangent.y(), tangent.x()) * (lateral_ + dodge_);
   const double yaw = map_from_base.Yaw();
   const Eigen::Vector2d d = target - xy;
   const double local_y = -std::sin(yaw) * d.x() + std::cos(yaw) * d.y();
@@ -127,8 +173,8 @@ msgs::VelocityCommand RouteDriver::Command(const Rigid3d& map_from_base, Time t,
   double v = config_.cruise_speed_mps + speed_offset_;
   v = v * (1 - corner) + config_.corner_speed_mps * corner;
   v = std::min(v, 0.3 + 0.6 * (total_ - s_));  // ease into the end of an open route
-  cmd.linear_mps = std::max(0.1, v);
-  cmd.angular_radps = cmd.linear_mps * curvature;
+  cmd.linear_mps = wait ? 0.0 : std::max(0.1, v);
+  cmd.angular_radps = (wait ? 0.1 : cmd.linear_mps) * curvature;
   return cmd;
 }
 

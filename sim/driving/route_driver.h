@@ -24,6 +24,8 @@ struct RouteDriverConfig {
   double lateral_sigma_m = 0.12;       // wander across the sidewalk
   double lateral_correlation_s = 6.0;
   double lookahead_m = 1.6;
+  double clearance_m = 0.15;           // kept between the robot's side and what it passes
+  double max_dodge_m = 0.7;            // furthest the driver moves off the path to pass something
 
   template <class A>
   void Visit(A& a) {
@@ -34,6 +36,8 @@ struct RouteDriverConfig {
     a("lateral_sigma_m", lateral_sigma_m, {0.0, 1.0});
     a("lateral_correlation_s", lateral_correlation_s, {0.1, 600.0});
     a("lookahead_m", lookahead_m, {0.3, 10.0});
+    a("clearance_m", clearance_m, {0.0, 2.0});
+    a("max_dodge_m", max_dodge_m, {0.0, 3.0});
   }
 };
 
@@ -54,9 +58,13 @@ DrivePath LoopPath(const worlds::World& world, int laps, bool reverse);
 // InputError for an unknown destination or when no route connects them.
 DrivePath DestinationPath(const worlds::World& world, const std::string& from, const std::string& to);
 
+// The driver sees what a person would: the poles, benches and bikes on the sidewalk and the
+// pedestrians where they are now, and steers around them within max_dodge_m of the path, or waits
+// for a pedestrian to clear. Without a world it only follows the path.
 class RouteDriver {
  public:
-  RouteDriver(DrivePath path, const RouteDriverConfig& config, RandomStream random);
+  RouteDriver(DrivePath path, const RouteDriverConfig& config, RandomStream random, const worlds::World* world = nullptr,
+              double half_width_m = 0.35);
 
   // The command for the robot at `map_from_base` at time t; call once per control period dt.
   msgs::VelocityCommand Command(const Rigid3d& map_from_base, Time t, double dt_s);
@@ -67,6 +75,9 @@ class RouteDriver {
 
  private:
   double Curvature(double s) const;  // heading change per metre around s
+  // The sideways offset from the path, nearest `wanted`, that passes everything ahead with
+  // clearance; sets *wait when only a pedestrian blocks every offset.
+  double ClearOffset(const Eigen::Vector2d& xy, double t_s, double wanted, bool* wait) const;
 
   DrivePath path_;
   RouteDriverConfig config_;
@@ -77,7 +88,11 @@ class RouteDriver {
   double speed_offset_ = 0.0;
   double lateral_ = 0.0;
   double cross_track_ = 0.0;
+  double dodge_ = 0.0;  // current sideways offset added to the wander
   bool done_ = false;
+  const worlds::World* world_ = nullptr;
+  double half_width_ = 0.35;
+  std::vector<worlds::FootprintCircle> obstacles_;
 };
 
 }  // namespace sws::sim

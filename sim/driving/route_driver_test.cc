@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/simulation/collision_monitor.h"
 #include "sim/simulation/simulation.h"
 #include "worlds/world_generator.h"
 
@@ -52,6 +53,35 @@ TEST(RouteDriver, ReverseLoopAndDestinationRoutes) {
   const DrivePath route = DestinationPath(w, "1", "2");
   EXPECT_FALSE(route.closed);
   EXPECT_LT(DriveToEnd(w, "wheelchair", route, 3).first, 0.9);
+}
+
+TEST(RouteDriver, SteersAroundAPoleStandingOnThePath) {
+  worlds::World w = World("tiny");
+  // A lamp post right on the loop path, 12 m from the start.
+  worlds::Pole post;
+  post.id = static_cast<int>(w.poles.size());
+  post.type = worlds::PoleType::kLampPost;
+  post.position = w.LoopPoint(12.0);
+  post.radius_m = 0.1;
+  post.height_m = 5;
+  w.poles.push_back(post);
+  const robot::RobotSpec chair = robot::LoadRobotSpec(robot::RobotSpecPath("wheelchair"));
+  auto contacts_with_post = [&](const worlds::World* seen) {
+    DrivePath path = LoopPath(w, 1, false);
+    Simulation sim(w, chair, path.StartPose());
+    RouteDriver driver(path, RouteDriverConfig{}, RandomStream(4, "driver"), seen, chair.base.width_m / 2);
+    CollisionMonitor monitor(w, chair.base);
+    while (driver.progress_m() < 25 && sim.time().seconds() < 60) {
+      sim.SetCommand(driver.Command(sim.MapFromBase(), sim.time(), 0.02));
+      for (int i = 0; i < 5; ++i) sim.Step();
+      monitor.Check(sim.MapFromBase(), sim.time().seconds());
+    }
+    int n = 0;
+    for (const CollisionEvent& e : monitor.events()) n += e.object.rfind("pole " + std::to_string(post.id), 0) == 0;
+    return n;
+  };
+  EXPECT_EQ(contacts_with_post(nullptr), 1) << "a blind driver runs into it";
+  EXPECT_EQ(contacts_with_post(&w), 0) << "a driver who sees it passes it";
 }
 
 TEST(RouteDriver, UnknownDestinationsAndMissingRoutesAreInputErrors) {

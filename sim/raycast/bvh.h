@@ -9,6 +9,7 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -41,28 +42,33 @@ struct Aabb {
   }
 };
 
-// The ray as the trees see it. SetDirection fills vec and inv.
+// The ray as the trees see it. SetDirection fills vec, inv and huge.
 struct TreeRay {
   mjtNum pnt[3];
   mjtNum vec[3];
-  alignas(16) float inv[4];  // 1 / float(vec), tiny components clamped to +-1e-20 (finite: no 0 * inf)
-  uint16_t qmask;            // a child is entered only if (its mask & qmask) != 0
+  // 1 / float(vec), components below FLT_MIN in magnitude raised to +-FLT_MIN: every inverse is
+  // finite, so a slab product is never 0 * inf (it may overflow to inf, which min/max handle).
+  alignas(16) float inv[4];
+  bool huge = false;  // a component beyond 1e37: the float inverse would vanish; use the double path
+  uint16_t qmask;     // a child is entered only if (its mask & qmask) != 0
 
   void SetDirection(const mjtNum* v) {
-    for (int i = 0; i < 3; ++i) vec[i] = v[i];
+    huge = false;
+    for (int i = 0; i < 3; ++i) {
+      vec[i] = v[i];
+      huge |= !(std::fabs(v[i]) <= 1e37);
+    }
 #if defined(__SSE2__)
-    __m128 f = _mm_cvtpd_ps(_mm_loadu_pd(v));
-    f = _mm_movelh_ps(f, _mm_cvtpd_ps(_mm_set_pd(1.0, v[2])));
-    const __m128 sign = _mm_and_ps(f, _mm_castsi128_ps(_mm_set1_epi32(static_cast<int>(0x80000000u))));
-    const __m128 tiny = _mm_or_ps(sign, _mm_set1_ps(1e-20f));
-    const __m128 small = _mm_cmplt_ps(_mm_andnot_ps(_mm_castsi128_ps(_mm_set1_epi32(static_cast<int>(0x80000000u))), f),
-                                      _mm_set1_ps(1e-20f));
-    f = _mm_or_ps(_mm_and_ps(small, tiny), _mm_andnot_ps(small, f));
+    const __m128 sign_bit = _mm_castsi128_ps(_mm_set1_epi32(static_cast<int>(0x80000000u)));
+    const __m128 fmin = _mm_set1_ps(FLT_MIN);
+    __m128 f = _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(v)), _mm_cvtpd_ps(_mm_set_pd(1.0, v[2])));
+    const __m128 small = _mm_cmplt_ps(_mm_andnot_ps(sign_bit, f), fmin);
+    f = _mm_or_ps(_mm_and_ps(small, _mm_or_ps(_mm_and_ps(f, sign_bit), fmin)), _mm_andnot_ps(small, f));
     _mm_store_ps(inv, _mm_div_ps(_mm_set1_ps(1.0f), f));
 #else
     for (int i = 0; i < 3; ++i) {
       const float f = static_cast<float>(v[i]);
-      inv[i] = 1.0f / (std::fabs(f) < 1e-20f ? std::copysign(1e-20f, f) : f);
+      inv[i] = 1.0f / (std::fabs(f) < FLT_MIN ? std::copysign(FLT_MIN, f) : f);
     }
     inv[3] = 1;
 #endif
@@ -125,8 +131,9 @@ template <class Leaf>
 void Bvh4::Traverse(const TreeRay& ray, const mjtNum& best, Leaf&& leaf) const {
   if (nodes_.empty()) return;
   // The float boxes' margin covers origins within 2 * radius_ of the centre (see
-  // WriteFloatBoxes); rays from farther away use the exact double boxes instead.
-  bool far = false;
+  // WriteFloatBoxes); rays from farther away, or with huge direction components, use the exact
+  // double boxes instead.
+  bool far = ray.huge;
   for (int i = 0; i < 3; ++i) far |= !(std::fabs(ray.pnt[i] - centre_[i]) <= 2 * radius_);
   if (far) {
     TraverseImpl<true>(ray, best, leaf);

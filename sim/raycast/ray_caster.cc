@@ -73,13 +73,14 @@ struct RayCaster::Impl {
   // geom_xpos / geom_xmat point at our own copies. Only made when the model has such geoms.
   std::unique_ptr<mjData> shim;
   std::vector<mjtNum> shim_xpos, shim_xmat;
+  std::vector<Aabb> refit_boxes;  // Update's scratch
 
   Impl(const mjModel* model, const mjData* d);
   void ComputeBox(const Prim& p, Aabb& box) const;
   // `split`: give long tilted boxes several tight boxes in the tree (static tree only: the copies
   // of a geom are not refitted).
   void Build(Tree& tree, std::vector<Prim> prims, bool split) const;
-  mjtNum Refit(Tree& tree) const;
+  mjtNum Refit(Tree& tree);
   static void SetPose(Prim& p, const mjData& d);
   mjtNum IntersectPrim(const Prim& p, const RayCtx& r) const;
   void TestPrims(const Prim* prims, int n, const RayCtx& r, Hit& best) const;
@@ -251,10 +252,10 @@ void RayCaster::Impl::Build(Tree& tree, std::vector<Prim> prims, bool split) con
   tree.geoms = static_cast<int>(prims.size());
 }
 
-mjtNum RayCaster::Impl::Refit(Tree& tree) const {
-  std::vector<Aabb> boxes(tree.prims.size());  // Update may allocate; casts never do
-  for (size_t i = 0; i < tree.prims.size(); ++i) ComputeBox(tree.prims[i], boxes[i]);
-  return tree.bvh.Refit(boxes);
+mjtNum RayCaster::Impl::Refit(Tree& tree) {
+  refit_boxes.resize(tree.prims.size());
+  for (size_t i = 0; i < tree.prims.size(); ++i) ComputeBox(tree.prims[i], refit_boxes[i]);
+  return tree.bvh.Refit(refit_boxes);
 }
 
 inline mjtNum RayCaster::Impl::IntersectPrim(const Prim& p, const RayCtx& r) const {

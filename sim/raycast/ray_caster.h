@@ -24,10 +24,12 @@
 // mj_rayMesh / mj_rayHfield.
 //
 // Structure: geoms of static bodies (welded to the world, not under a mocap body) go into a
-// binned-SAH AABB tree built once, from their poses at construction. Geoms of moving bodies
-// (mocap bodies such as pedestrians, bodies with joints such as a robot) go into a second tree
-// that Update() refits from mjData (and rebuilds when refitting has let it degrade).
-// Infinite planes are tested on every ray.
+// 4-wide AABB tree (binned SAH; long tilted boxes such as sloped sidewalk slabs are referenced
+// from several tight slices) built once, from their poses at construction. Geoms of moving
+// bodies (mocap bodies such as pedestrians, bodies with joints such as a robot) go into a second
+// tree that Update() refits from mjData, rebuilding it when refitting has let it degrade.
+// Infinite planes are tested on every ray. Child boxes are floats rounded outwards with a margin
+// that covers the float slab test's rounding, so culling never loses a hit mj_ray would report.
 //
 // What is captured at construction and not re-read: geom types, sizes, groups, visibility
 // (geom_rgba / mat_rgba alpha), body ids, and the poses of static geoms. Changing any of these
@@ -61,7 +63,8 @@ class RayCaster {
   RayCaster& operator=(const RayCaster&) = delete;
 
   // Reads the poses of the moving geoms from `d` (after mj_forward / mj_step / mj_kinematics).
-  // Cast then answers as mj_ray on this `d` would. Cost: O(moving geoms).
+  // Cast then answers as mj_ray on this `d` would. Cost: O(moving geoms), about 3 us for the 60
+  // pedestrian geoms of lehigh_loop; a sensor may call it once per scan rather than per step.
   void Update(const mjData& d);
 
   // As mj_ray(m, d, pnt, vec, geomgroup, flg_static, bodyexclude, geomid), for the `d` of the

@@ -136,6 +136,38 @@ TEST(GeomRay, MatchesMjuRayGeomBitForBit) {
   }
 }
 
+TEST(GeomRay, MatchesMjuRayGeomOnFacesEdgesAndCorners) {
+  // Exactly representable poses and sizes, origins exactly on faces, edges and corners: zero
+  // distances (with their sign), rays along faces, directions with zero components.
+  const mjtNum pos[3] = {1.5, -2.25, 0.75}, size[3] = {0.25, 0.5, 1.0};
+  const mjtNum eye[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  const mjtNum rot[9] = {0, -1, 0, 1, 0, 0, 0, 0, 1};  // 90 deg about z, exact
+  const mjtNum steps[] = {-1, -0.5, 0, 0.5, 1};
+  int cases = 0, zeros = 0;
+  for (int type : {mjGEOM_BOX, mjGEOM_CYLINDER, mjGEOM_CAPSULE, mjGEOM_SPHERE, mjGEOM_ELLIPSOID, mjGEOM_PLANE}) {
+    const raycast_internal::GeomConsts k = raycast_internal::MakeGeomConsts(type, size);
+    for (const mjtNum* mat : {eye, rot}) {
+      for (mjtNum fx : steps) for (mjtNum fy : steps) for (mjtNum fz : steps) {
+        const mjtNum local[3] = {fx * size[0], fy * size[1], fz * size[2]};
+        mjtNum pnt[3];
+        for (int i = 0; i < 3; ++i) pnt[i] = pos[i] + mat[3 * i] * local[0] + mat[3 * i + 1] * local[1] + mat[3 * i + 2] * local[2];
+        for (mjtNum vx : steps) for (mjtNum vy : steps) for (mjtNum vz : steps) {
+          const mjtNum vec[3] = {vx, vy, vz};
+          if (vx == 0 && vy == 0 && vz == 0) continue;
+          const mjtNum vv = vec[0] * vec[0] + vec[1] * vec[1] + vec[2] * vec[2];
+          const mjtNum ref = mju_rayGeom(pos, mat, size, pnt, vec, type);
+          const mjtNum fast = raycast_internal::RayPrimitive(type, pos, mat, size, k, pnt, vec, vv);
+          ASSERT_EQ(std::memcmp(&ref, &fast, sizeof ref), 0) << "type " << type << ": " << ref << " vs " << fast;
+          ++cases;
+          zeros += ref == 0;
+        }
+      }
+    }
+  }
+  EXPECT_GT(zeros, 100);
+  EXPECT_GT(cases, 10000);
+}
+
 // --- analytic answers per geom type ---------------------------------------------------------------
 
 TEST(RayCaster, BoxAnalytic) {
@@ -591,6 +623,32 @@ TEST(RayCaster, AgreesWithMjRayInLehighLoopAfterPedestriansMove) {
   MovePedestrians(ws, c, 30.0, 150.0, 6);
   EXPECT_GE(c.stats().moving_rebuilds, 2);
   CheckWorldRays(ws, c, 7, 250);
+}
+
+TEST(RayCaster, AgreesWithMjRayForAnyDirectionScale) {
+  // Distances are in units of |vec|: tiny and huge direction vectors, and exact zeros in them.
+  WorldScene ws("tiny");
+  RayCaster c(ws.scene.m(), ws.scene.d());
+  LoopScanOptions o;
+  o.pose_spacing_m = 40;
+  o.beams = 91;
+  const std::vector<Ray> rays = LoopScanRays(ws.world, o);
+  int hits = 0;
+  for (double scale : {1e-14, 1e-7, 1.0, 1e7, 1e30, 1e38, 1e100}) {
+    for (size_t i = 0; i < rays.size(); ++i) {
+      mjtNum v[3] = {scale * rays[i].vec[0], scale * rays[i].vec[1], scale * rays[i].vec[2]};
+      if (i % 5 == 0) v[i / 5 % 3] = 0;
+      if (i % 7 == 0) v[2] = scale * 1e-30;
+      if (mju_norm3(v) < 0.1 * scale) continue;  // mj_ray's floor is |vec| >= 1e-15
+      int ref_id, fast_id;
+      const mjtNum ref = mj_ray(ws.scene.m(), ws.scene.d(), rays[i].pnt, v, nullptr, 1, -1, &ref_id);
+      const mjtNum fast = c.Cast(rays[i].pnt, v, nullptr, 1, -1, &fast_id);
+      ASSERT_EQ(ref_id, fast_id) << "scale " << scale << " ray " << i;
+      ASSERT_EQ(ref, fast) << "scale " << scale << " ray " << i;
+      hits += ref_id >= 0;
+    }
+  }
+  EXPECT_GT(hits, static_cast<int>(rays.size()) * 3);
 }
 
 TEST(RayCaster, CastManyMatchesCastOnLidarScans) {

@@ -1,7 +1,7 @@
 #include "sim/raycast/raycast_benchmark.h"
 
-#include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "sim/raycast/ray_caster.h"
 #include "stack/common/error.h"
@@ -40,8 +40,12 @@ std::vector<Ray> LoopScanRays(const worlds::World& world, const LoopScanOptions&
 
 RaycastBenchmarkResult RunRaycastBenchmark(const mjModel* m, mjData* d, const std::vector<Ray>& rays,
                                            const RaycastBenchmarkOptions& o) {
-  using Clock = std::chrono::steady_clock;
-  auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+  // CPU time of this thread: what the casts cost, whatever else the machine runs meanwhile.
+  auto now = [] {
+    timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+  };
   mj_forward(m, d);
   RaycastBenchmarkResult r;
   r.rays = static_cast<int64_t>(rays.size());
@@ -49,28 +53,28 @@ RaycastBenchmarkResult RunRaycastBenchmark(const mjModel* m, mjData* d, const st
   const size_t n = rays.size();
   const mjtByte* groups = o.geomgroup.data();
 
-  const auto t_build = Clock::now();
+  const double t_build = now();
   const RayCaster caster(m, d);
-  r.build_ms = 1e3 * seconds(t_build, Clock::now());
+  r.build_ms = 1e3 * (now() - t_build);
 
   std::vector<mjtNum> ref_dist(n), fast_dist(n);
   std::vector<int> ref_geom(n), fast_geom(n);
 
-  const auto t0 = Clock::now();
+  const double t0 = now();
   for (size_t i = 0; i < n; ++i) {
     ref_dist[i] = mj_ray(m, d, rays[i].pnt, rays[i].vec, groups, o.flg_static, o.bodyexclude, &ref_geom[i]);
   }
-  r.mj_ray_seconds = seconds(t0, Clock::now());
+  r.mj_ray_seconds = now() - t0;
 
   int passes = 0;
-  const auto t1 = Clock::now();
+  const double t1 = now();
   double elapsed = 0;
   do {
     for (size_t i = 0; i < n; ++i) {
       fast_dist[i] = caster.Cast(rays[i].pnt, rays[i].vec, groups, o.flg_static, o.bodyexclude, &fast_geom[i]);
     }
     ++passes;
-    elapsed = seconds(t1, Clock::now());
+    elapsed = now() - t1;
   } while (elapsed < o.min_fast_seconds && n > 0);
   r.fast_seconds = elapsed / passes;
 

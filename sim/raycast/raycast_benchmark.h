@@ -48,6 +48,7 @@ struct RaycastBenchmarkResult {
   int64_t mismatches = 0;  // different geom id, or |distance difference| > tolerance
   int64_t first_mismatch = -1;  // index of the first mismatching ray, -1 when none
   int ngeom = 0;
+  // Times are CPU time of the calling thread (CLOCK_THREAD_CPUTIME_ID).
   double build_ms = 0;     // RayCaster construction (tree builds)
   double mj_ray_seconds = 0;
   double fast_seconds = 0;  // per pass over the rays

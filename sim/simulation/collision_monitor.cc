@@ -12,25 +12,11 @@ CollisionMonitor::CollisionMonitor(const worlds::World& world, const robot::Base
   x_min_ = cx - base.length_m / 2;
   x_max_ = cx + base.length_m / 2;
   half_width_ = base.width_m / 2;
-  for (const worlds::Pole& p : world.poles) {
-    static_circles_.push_back({p.position, p.radius_m, fmt::format("pole {} ({})", p.id, worlds::PoleTypeName(p.type))});
-  }
+  for (const worlds::FootprintCircle& c : worlds::SidewalkObstacles(world)) static_circles_.push_back({c.center, c.radius_m, c.name});
   for (const worlds::Distractor& d : world.distractors) {
-    switch (d.type) {
-      case worlds::DistractorType::kWindowSupport:
-      case worlds::DistractorType::kDoorSupport:
-      case worlds::DistractorType::kFencePost:
-        static_circles_.push_back({d.position, 0.06, worlds::DistractorTypeName(d.type)});
-        break;
-      case worlds::DistractorType::kBench:
-        static_circles_.push_back({d.position, 0.95, "bench"});
-        break;
-      case worlds::DistractorType::kBike:
-        static_circles_.push_back({d.position, 0.85, "bike"});
-        break;
-      default:
-        break;  // corners are part of buildings; pedestrians move; bags sit on poles
-    }
+    const bool thin_post = d.type == worlds::DistractorType::kWindowSupport || d.type == worlds::DistractorType::kDoorSupport ||
+                           d.type == worlds::DistractorType::kFencePost;
+    if (thin_post) static_circles_.push_back({d.position, 0.06, worlds::DistractorTypeName(d.type)});
   }
 }
 
