@@ -68,13 +68,18 @@ ClipResult RenderClip(const ClipOptions& o, const std::function<void(double, dou
   const robot::RobotSpec robot = robot::LoadRobotSpec(robot::RobotSpecPath(Required(log, "robot")));
   const std::vector<msgs::PoseStamped> truth = log.Read<msgs::PoseStamped>("ground_truth");
   if (truth.empty()) throw InputError(fmt::format("{}: ground_truth stream is empty", o.log.string()));
+  const Time begin = log.start_time() + Duration::Seconds(o.start_s);
+  const Time end = o.duration_s > 0 ? std::min(log.end_time(), begin + Duration::Seconds(o.duration_s)) : log.end_time();
+  if (end <= begin) throw InputError(fmt::format("--start {} s is past the end of the {:.1f} s log", o.start_s, log.duration().seconds()));
+  // Only the scans the clip shows (and a margin for the latest scan at its first frame).
+  const io::TimeRange shown{begin - Duration::Seconds(1.0), end + Duration::Seconds(1.0)};
   std::vector<LidarTrack> lidars;
   std::vector<msgs::ServoAngle> servo;
   if (o.overlay == "lidar") {
     for (const robot::LidarSpec& l : robot.lidars) {
-      if (log.FindStream(l.name)) lidars.push_back({l, log.Read<msgs::LaserScan>(l.name)});
+      if (log.FindStream(l.name)) lidars.push_back({l, log.Read<msgs::LaserScan>(l.name, shown)});
     }
-    if (log.FindStream("servo")) servo = log.Read<msgs::ServoAngle>("servo");
+    if (log.FindStream("servo")) servo = log.Read<msgs::ServoAngle>("servo", shown);
   }
 
   LoadedModel loaded = LoadModelFromString(worlds::WorldToMjcf(world, RobotMjcf(robot, truth.front().parent_from_child)), "clip.xml");
@@ -85,9 +90,6 @@ ClipResult RenderClip(const ClipOptions& o, const std::function<void(double, dou
   m->vis.quality.offsamples = 0;  // no MSAA: 2.5x faster on llvmpipe, and H.264 smooths edges anyway
   OffscreenRenderer renderer(m, o.width, o.height);
 
-  const Time begin = log.start_time() + Duration::Seconds(o.start_s);
-  const Time end = o.duration_s > 0 ? std::min(log.end_time(), begin + Duration::Seconds(o.duration_s)) : log.end_time();
-  if (end <= begin) throw InputError(fmt::format("--start {} s is past the end of the {:.1f} s log", o.start_s, log.duration().seconds()));
   const int frames = static_cast<int>(std::floor((end - begin).seconds() * o.fps)) + 1;
 
   // ffmpeg reads raw RGB frames on stdin and writes the MP4 next to its final name.
@@ -125,9 +127,10 @@ ClipResult RenderClip(const ClipOptions& o, const std::function<void(double, dou
     CameraView view;
     view.lookat = p + Eigen::Vector3d(0, 0, 0.8);
     if (o.camera == "chase") {
-      view.distance_m = 6.5;
+      // 5 m behind at 1.85 m: under the tree crowns (which start about 2 m up).
+      view.distance_m = 5.0;
       view.azimuth_deg = yaw_smooth * 180 / M_PI;
-      view.elevation_deg = -22;
+      view.elevation_deg = -12;
       view.fovy_deg = 55;
     } else {
       view.distance_m = 30;
