@@ -14,10 +14,7 @@ namespace {
 
 using worlds::World;
 
-World Generate(const std::string& name) {
-  const auto spec = worlds::LoadWorldSpec(std::string(SWS_SOURCE_DIR) + "/worlds/" + name + ".yaml");
-  return worlds::GenerateWorld(spec, spec.seed);
-}
+World Generate(const std::string& name) { return worlds::LoadAndGenerateWorld(worlds::WorldSpecPath(name)); }
 
 // First geom hit by a ray among the given groups, with its distance; -1 when nothing is hit.
 std::pair<int, double> Ray(const mjModel* m, mjData* d, const Eigen::Vector3d& from, const Eigen::Vector3d& dir,

@@ -3,6 +3,7 @@ sws_library(worlds
           scene_geom.cc street_furniture.cc street_layout.cc terrain.cc world.cc world_files.cc
           world_generator.cc world_spec.cc
   DEPS stack_common stack_io)
+target_compile_definitions(worlds PRIVATE SWS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sws_test(worlds_test
   SOURCES world_generator_test.cc world_spec_test.cc
   DEPS worlds)

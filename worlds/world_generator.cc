@@ -33,4 +33,14 @@ World GenerateWorld(const WorldSpec& spec, uint64_t seed) {
   return world;
 }
 
+std::filesystem::path WorldSpecPath(const std::string& name_or_path) {
+  if (name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".yaml")) return name_or_path;
+  return std::filesystem::path(SWS_SOURCE_DIR) / "worlds" / (name_or_path + ".yaml");
+}
+
+World LoadAndGenerateWorld(const std::filesystem::path& spec_file, std::optional<uint64_t> seed) {
+  const WorldSpec spec = LoadWorldSpec(spec_file);
+  return GenerateWorld(spec, seed.value_or(spec.seed));
+}
+
 }  // namespace sws::worlds

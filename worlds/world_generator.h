@@ -3,11 +3,21 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
 
 #include "worlds/world.h"
 
 namespace sws::worlds {
 
 World GenerateWorld(const WorldSpec& spec, uint64_t seed);
+
+// A shipped world's spec file ("tiny" -> <source tree>/worlds/tiny.yaml), or the argument itself
+// when it is a path.
+std::filesystem::path WorldSpecPath(const std::string& name_or_path);
+// Loads a spec file (strictly; InputError on bad input) and generates it with `seed`, by default
+// the spec's own.
+World LoadAndGenerateWorld(const std::filesystem::path& spec_file, std::optional<uint64_t> seed = std::nullopt);
 
 }  // namespace sws::worlds

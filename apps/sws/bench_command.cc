@@ -17,8 +17,8 @@ struct RaycastOptions {
 };
 
 void RunRaycast(const RaycastOptions& o) {
-  const worlds::WorldSpec spec = worlds::LoadWorldSpec(o.world);
-  const worlds::World world = worlds::GenerateWorld(spec, spec.seed);
+  const worlds::World world = worlds::LoadAndGenerateWorld(o.world);
+  const worlds::WorldSpec& spec = world.spec;
   sim::LoadedModel loaded = sim::LoadModelFromString(worlds::WorldToMjcf(world), spec.name + ".xml");
   sim::DataPtr d(mj_makeData(loaded.model.get()));
   const std::vector<sim::Ray> rays = sim::LoopScanRays(world, o.scan);

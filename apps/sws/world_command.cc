@@ -68,8 +68,8 @@ struct RenderOptions {
 
 void RunRender(const RenderOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const worlds::WorldSpec spec = worlds::LoadWorldSpec(o.spec_file);
-  const worlds::World world = worlds::GenerateWorld(spec, o.seed.value_or(spec.seed));
+  const worlds::World world = worlds::LoadAndGenerateWorld(o.spec_file, o.seed);
+  const worlds::WorldSpec& spec = world.spec;
   const sim::Image image = sim::RenderWorldView(world, o.view);
   sim::WritePng(image, o.out_file);
   std::printf("%s view of %s (%dx%d) -> %s in %.1f s\n", o.view.view.c_str(), spec.name.c_str(), image.width,

@@ -9,10 +9,7 @@
 namespace sws::sim {
 namespace {
 
-worlds::World World(const std::string& name) {
-  const auto spec = worlds::LoadWorldSpec(std::string(SWS_SOURCE_DIR) + "/worlds/" + name + ".yaml");
-  return worlds::GenerateWorld(spec, spec.seed);
-}
+worlds::World World(const std::string& name) { return worlds::LoadAndGenerateWorld(worlds::WorldSpecPath(name)); }
 
 // Drives `path` to the end; returns the largest distance from the path and the time taken.
 std::pair<double, double> DriveToEnd(const worlds::World& w, const std::string& robot, const DrivePath& path,

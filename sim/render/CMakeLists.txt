@@ -7,7 +7,7 @@ sws_library(sim_render
 
 sws_test(sim_render_test
   SOURCES camera_view_test.cc image_test.cc offscreen_renderer_test.cc
-  DEPS sim_render)
+  DEPS sim_render sim_model)
 
 # Pictures of generated worlds (sws world render).
 sws_library(sim_world_views

@@ -1,5 +1,7 @@
 #include "sim/render/offscreen_renderer.h"
 
+#include "sim/model/model_loader.h"
+
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -38,27 +40,11 @@ constexpr char kSceneXml[] = R"(
 </mujoco>
 )";
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPtr = std::unique_ptr<mjData, DataDeleter>;
-
-// Compiles MJCF text through MuJoCo's virtual file system, as MuJoCo's own tests do.
+// Compiles MJCF text, failing the test on any MuJoCo warning.
 ModelPtr LoadModelFromString(const char* xml) {
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const int size = static_cast<int>(std::strlen(xml));
-  if (mj_makeEmptyFileVFS(vfs.get(), "model.xml", size) != 0) return nullptr;
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "model.xml")], xml, size);
-  char error[1000] = "";
-  ModelPtr model(mj_loadXML("model.xml", vfs.get(), error, sizeof(error)));
-  mj_deleteVFS(vfs.get());
-  EXPECT_NE(model, nullptr) << error;
-  return model;
+  LoadedModel loaded = sws::sim::LoadModelFromString(xml);
+  EXPECT_TRUE(loaded.warnings.empty()) << loaded.warnings.front();
+  return std::move(loaded.model);
 }
 
 // Pictures for a human to look at land in the build tree.

@@ -8,10 +8,7 @@
 namespace sws::sim {
 namespace {
 
-worlds::World Tiny() {
-  const auto spec = worlds::LoadWorldSpec(std::string(SWS_SOURCE_DIR) + "/worlds/tiny.yaml");
-  return worlds::GenerateWorld(spec, spec.seed);
-}
+worlds::World Tiny() { return worlds::LoadAndGenerateWorld(worlds::WorldSpecPath("tiny")); }
 
 // Pixels within 0.06 of an RGB colour.
 int CountColor(const Image& image, std::array<float, 3> rgb) {

@@ -8,10 +8,7 @@
 namespace sws::sim {
 namespace {
 
-worlds::World World(const std::string& name) {
-  const auto spec = worlds::LoadWorldSpec(std::string(SWS_SOURCE_DIR) + "/worlds/" + name + ".yaml");
-  return worlds::GenerateWorld(spec, spec.seed);
-}
+worlds::World World(const std::string& name) { return worlds::LoadAndGenerateWorld(worlds::WorldSpecPath(name)); }
 
 robot::RobotSpec Robot(const std::string& name) { return robot::LoadRobotSpec(robot::RobotSpecPath(name)); }
 

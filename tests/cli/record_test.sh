@@ -35,6 +35,9 @@ expect_error unknown_robot "unknown robot 'hovercraft'" --world worlds/tiny.yaml
 expect_error unknown_destination "unknown destination '42'" --world worlds/tiny.yaml --robot wheelchair --route 1:42 --seed 1 --out "$tmp/x.swslog"
 expect_error bad_route "--route: 'around' is neither" --world worlds/tiny.yaml --robot wheelchair --route around --seed 1 --out "$tmp/x.swslog"
 expect_error unwritable "cannot|not writable|does not exist" --world worlds/tiny.yaml --robot wheelchair --route 1:2 --seed 1 --out /proc/x.swslog
+# Every stretch of the tiny loop closed: destination 1 cannot reach 2.
+{ cat worlds/tiny.yaml; printf 'closures:\n  - {between: [1, 2]}\n  - {between: [2, 3]}\n  - {between: [3, 1]}\n'; } >"$tmp/closed.yaml"
+expect_error no_route "no open route from destination 1 to 2" --world "$tmp/closed.yaml" --robot wheelchair --route 1:2 --seed 1 --out "$tmp/x.swslog"
 ls "$tmp"/x.swslog* >/dev/null 2>&1 && fail "a failed record left a log behind"
 # A short clip of the recorded log.
 "$sws" clip "$tmp/a.swslog" --out "$tmp/a.mp4" --overlay lidar --duration 2 --width 320 --height 240 >"$tmp/clip.txt" || fail "clip"

@@ -8,10 +8,7 @@
 namespace sws::robot {
 namespace {
 
-worlds::World Tiny() {
-  const auto spec = worlds::LoadWorldSpec(std::string(SWS_SOURCE_DIR) + "/worlds/tiny.yaml");
-  return worlds::GenerateWorld(spec, spec.seed);
-}
+worlds::World Tiny() { return worlds::LoadAndGenerateWorld(worlds::WorldSpecPath("tiny")); }
 
 Rigid2d Start(const worlds::World& w) {
   const Eigen::Vector2d p = w.LoopPoint(4.0), t = w.LoopTangent(4.0);
