@@ -54,6 +54,7 @@ RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, 
 
   robot::SimBackend backend(world, robot, path.StartPose(), o.seed, o.simulation);
   backend.SetTap(&recorder);
+  backend.SetQueueing(false);  // the recorder has every message; nothing reads the drivers
   sim::RouteDriver driver(path, o.driver, RandomStream(o.seed, "route_driver"), &world, robot.base.width_m / 2);
   const Duration control_period = Duration::Seconds(1.0 / o.control_rate_hz);
   sim::CollisionMonitor collisions(world, robot.base);
@@ -71,14 +72,6 @@ RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, 
     result.distance_m += (now - last).norm();
     collisions.Check(backend.simulation().MapFromBase(), backend.Now().seconds());
     last = now;
-    // Drain the driver queues: the recorder has everything already.
-    for (const std::string& c : backend.LaserChannels()) while (backend.Laser(c)->Next()) {}
-    for (const std::string& c : backend.DepthChannels()) while (backend.Depth(c)->Next()) {}
-    while (backend.Encoders()->Next()) {}
-    if (backend.Imu()) while (backend.Imu()->Next()) {}
-    if (backend.Gps()) while (backend.Gps()->Next()) {}
-    if (backend.NoddingServo()) while (backend.NoddingServo()->Next()) {}
-    while (backend.GroundTruth()->Next()) {}
     if (progress && ++ticks % 25 == 0) progress(driver.progress_m(), driver.total_m());
   }
   result.sim_s = backend.Now().seconds();

@@ -45,10 +45,6 @@ void ConfigReader::Fail(const YAML::Node& node, const std::string& key, const st
   throw InputError(fmt::format("{}: {}: {}", Where(node), key, message));
 }
 
-void ConfigReader::FailHere(const std::string& message) const {
-  throw InputError(fmt::format("{}: {}{}", Where(node_), path_.empty() ? "" : path_ + ": ", message));
-}
-
 void ConfigReader::FailMissing(std::string_view key) const {
   throw InputError(fmt::format("{}: missing required key '{}'", Where(node_), Join(key)));
 }
@@ -56,8 +52,6 @@ void ConfigReader::FailMissing(std::string_view key) const {
 std::string ConfigReader::Join(std::string_view key) const {
   return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
 }
-
-bool ConfigReader::Has(std::string_view key) const { return static_cast<bool>(node_[std::string(key)]); }
 
 std::optional<YAML::Node> ConfigReader::Take(std::string_view key) {
   SWS_CHECK(!used_.contains(key), "config field read twice: " + std::string(key));

@@ -85,20 +85,13 @@ class ConfigReader {
     Read(*node, Join(key), value, range, nullptr);
   }
 
-  // True when the mapping has `key` (without consuming it).
-  bool Has(std::string_view key) const;
-
   // Throws InputError for every key of this mapping that no field consumed.
   void Finish() const;
 
-  // "file:line:column" of this mapping, for messages.
-  std::string Where() const { return Where(node_); }
+  // "file:line:column" of a node of this file, for messages.
   std::string Where(const YAML::Node& node) const;
   // Throws InputError "file:line:col: key: message" about a value read from this mapping.
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& key, const std::string& message) const;
-  // Throws InputError about this mapping as a whole, for checks across several fields.
-  [[noreturn]] void FailHere(const std::string& message) const;
-  const std::string& path() const { return path_; }
 
  private:
   ConfigReader(YAML::Node node, std::shared_ptr<const std::string> source, std::string path);
@@ -170,9 +163,6 @@ class JsonArchive {
   void Required(std::string_view key, const T& value, const Range& = Range{}) {
     json_[std::string(key)] = ToJson(value);
   }
-  bool Has(std::string_view) const { return true; }
-  void FailHere(const std::string&) const {}
-
   template <Visitable T>
   static nlohmann::ordered_json ToJson(const T& value) {
     JsonArchive a;

@@ -37,6 +37,8 @@ class SimBackend final : public RobotBackend, private BaseController {
   sim::Simulation& simulation() { return sim_; }
   // Every message also goes here when set (the recorder).
   void SetTap(sim::SensorSink* tap) { sink_.tap = tap; }
+  // With queueing off the driver interfaces stay empty and only the tap sees messages.
+  void SetQueueing(bool on) { sink_.queueing = on; }
 
  private:
   void Send(const msgs::VelocityCommand& command) override;

@@ -17,32 +17,46 @@ QueueSink::QueueSink(const RobotSpec& robot) {
 }
 
 void QueueSink::Emit(const std::string& channel, const msgs::LaserScan& m) {
-  lasers.at(channel).Push(m);
+  if (queueing) {
+    lasers.at(channel).Push(m);
+  }
   if (tap) tap->Emit(channel, m);
 }
 void QueueSink::Emit(const std::string& channel, const msgs::DepthImage& m) {
-  depth.at(channel).Push(m);
+  if (queueing) {
+    depth.at(channel).Push(m);
+  }
   if (tap) tap->Emit(channel, m);
 }
 void QueueSink::Emit(const std::string& channel, const msgs::WheelTicks& m) {
-  wheel_ticks.Push(m);
+  if (queueing) {
+    wheel_ticks.Push(m);
+  }
   if (tap) tap->Emit(channel, m);
 }
 void QueueSink::Emit(const std::string& channel, const msgs::Imu& m) {
-  if (imu && channel == imu->channel()) imu->Push(m);
+  if (queueing) {
+    if (imu && channel == imu->channel()) imu->Push(m);
+  }
   if (tap) tap->Emit(channel, m);
 }
 void QueueSink::Emit(const std::string& channel, const msgs::GpsFix& m) {
-  if (gps && channel == gps->channel()) gps->Push(m);
+  if (queueing) {
+    if (gps && channel == gps->channel()) gps->Push(m);
+  }
   if (tap) tap->Emit(channel, m);
 }
 void QueueSink::Emit(const std::string& channel, const msgs::ServoAngle& m) {
   SWS_CHECK(servo != nullptr, "servo message from a robot without a nodding lidar");
-  servo->Push(m);
+  if (queueing) {
+    servo->Push(m);
+  }
   if (tap) tap->Emit(channel, m);
 }
 void QueueSink::Emit(const std::string& channel, const msgs::PoseStamped& m) {
-  ground_truth.Push(m);
+  if (queueing) {
+    ground_truth.Push(m);
+  }
   if (tap) tap->Emit(channel, m);
 }
 void QueueSink::Emit(const std::string& channel, const msgs::VelocityCommand& m) {

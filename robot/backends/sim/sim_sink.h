@@ -30,6 +30,7 @@ struct QueueSink final : sim::SensorSink {
   std::unique_ptr<QueuedSource<msgs::ServoAngle>> servo;
   QueuedSource<msgs::PoseStamped> ground_truth{"ground_truth"};
   sim::SensorSink* tap = nullptr;  // also receives every message
+  bool queueing = true;            // false: only the tap gets messages (recording)
 };
 
 }  // namespace sws::robot
