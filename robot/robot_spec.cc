@@ -7,9 +7,7 @@
 namespace sws::robot {
 namespace {
 
-void Check(bool ok, const std::string& file, const std::string& key, const std::string& message) {
-  if (!ok) throw InputError(fmt::format("{}: {}: {}", file, key, message));
-}
+constexpr auto Check = CheckConfig;
 
 void CheckMount(const MountSpec& m, const std::string& file, const std::string& key) {
   Check(m.xyz_m.size() == 3, file, key + ".xyz_m", "expected [x, y, z]");
@@ -43,9 +41,7 @@ void Validate(const RobotSpec& r, const std::string& file) {
 }  // namespace
 
 RobotSpec LoadRobotSpec(const std::filesystem::path& file) {
-  ConfigReader reader = ConfigReader::Open(file);
-  RobotSpec spec;
-  reader.ReadInto(spec);
+  RobotSpec spec = LoadConfigFile<RobotSpec>(file);
   Validate(spec, file.string());
   return spec;
 }

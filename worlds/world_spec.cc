@@ -5,9 +5,7 @@
 namespace sws::worlds {
 namespace {
 
-void Check(bool ok, const std::string& source, const std::string& key, const std::string& message) {
-  if (!ok) throw InputError(fmt::format("{}: {}: {}", source, key, message));
-}
+constexpr auto Check = CheckConfig;
 
 void CheckRange(const std::string& source, const std::string& key, double min, double max) {
   Check(min <= max, source, key, fmt::format("minimum {} is above maximum {}", min, max));
@@ -90,9 +88,7 @@ WorldSpec ParseWorldSpec(std::string_view yaml, const std::string& source_name) 
 }
 
 WorldSpec LoadWorldSpec(const std::filesystem::path& file) {
-  ConfigReader reader = ConfigReader::Open(file);
-  WorldSpec spec;
-  reader.ReadInto(spec);
+  WorldSpec spec = LoadConfigFile<WorldSpec>(file);
   Validate(spec, file.string());
   return spec;
 }

@@ -125,4 +125,8 @@ void ConfigReader::ReadScalar(const YAML::Node& node, const std::string& key, st
   value = v;
 }
 
+void CheckConfig(bool ok, const std::string& source, const std::string& key, const std::string& message) {
+  if (!ok) throw InputError(fmt::format("{}: {}: {}", source, key, message));
+}
+
 }  // namespace sws

@@ -149,6 +149,18 @@ class ConfigReader {
   std::set<std::string, std::less<>> used_;
 };
 
+// Reads a whole config file into a default-constructed T (strictly, as ReadInto).
+template <Visitable T>
+T LoadConfigFile(const std::filesystem::path& file) {
+  ConfigReader reader = ConfigReader::Open(file);
+  T value;
+  reader.ReadInto(value);
+  return value;
+}
+
+// For checks across fields after loading: throws InputError "source: key: message" unless ok.
+void CheckConfig(bool ok, const std::string& source, const std::string& key, const std::string& message);
+
 // Writes a Visit-able struct as JSON, field for field.
 class JsonArchive {
  public:
