@@ -1,6 +1,7 @@
 add_subdirectory(common)
 add_subdirectory(msgs)
 add_subdirectory(io)
+add_subdirectory(mapping)
 
 # Layering rule (DESIGN.md): no stack_* target may link a sim_*, worlds_* or robot_* target.
 get_property(stack_dirs DIRECTORY PROPERTY SUBDIRECTORIES)
