@@ -22,10 +22,10 @@ nlohmann::ordered_json RecordResult::ToJson() const {
 
 RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, double)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
-  const worlds::WorldSpec spec = worlds::LoadWorldSpec(o.world_file);
+  const worlds::World world = worlds::LoadAndGenerateWorld(o.world_file);
+  const worlds::WorldSpec& spec = world.spec;
   const robot::RobotSpec robot = robot::LoadRobotSpec(robot::RobotSpecPath(o.robot));
   if (o.laps < 1) throw InputError(fmt::format("--laps: {} is not a positive number of laps", o.laps));
-  const worlds::World world = worlds::GenerateWorld(spec, spec.seed);
 
   sim::DrivePath path;
   if (o.route == "loop") {

@@ -100,23 +100,6 @@ void SegmentWithCrossings(RouteBuilder& builder, const World& world, const Eigen
   builder.Path(p0, b, false, StreetAt(world, (p0 + b) / 2));
 }
 
-// Arc length of the point on the loop nearest p, and its distance from the loop.
-std::pair<double, double> LoopArc(const World& world, const Eigen::Vector2d& p) {
-  double best = std::numeric_limits<double>::infinity(), best_s = 0.0, s = 0.0;
-  for (size_t k = 0; k < world.loop.size(); ++k) {
-    const Eigen::Vector2d a = world.loop[k], b = world.loop[(k + 1) % world.loop.size()];
-    const double len = (b - a).norm();
-    const double t = std::clamp((p - a).dot(b - a) / (len * len), 0.0, 1.0);
-    const double d = (a + (b - a) * t - p).norm();
-    if (d < best) {
-      best = d;
-      best_s = s + t * len;
-    }
-    s += len;
-  }
-  return {best_s, best};
-}
-
 }  // namespace
 
 void BuildRouteNetwork(World& world) {
@@ -159,7 +142,7 @@ void BuildRouteNetwork(World& world) {
     const bool wrap = s1 - s0 > world.loop_length_m / 2;  // the short way passes the loop's start
     for (RouteEdge& e : world.route.edges) {
       const Eigen::Vector2d mid = (world.route.nodes[e.from].position + world.route.nodes[e.to].position) / 2;
-      const auto [s, dist] = LoopArc(world, mid);
+      const auto [s, dist] = world.NearestOnLoop(mid);
       if (dist > 0.05) continue;
       if (wrap ? (s <= s0 || s >= s1) : (s >= s0 && s <= s1)) e.closed = true;
     }

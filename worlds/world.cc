@@ -1,6 +1,8 @@
 #include "worlds/world.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "stack/common/error.h"
 
@@ -111,6 +113,19 @@ std::vector<FootprintCircle> SidewalkObstacles(const World& world) {
     }
   }
   return out;
+}
+
+std::pair<double, double> World::NearestOnLoop(const Eigen::Vector2d& p) const {
+  double best = std::numeric_limits<double>::infinity(), best_s = 0.0, s = 0.0;
+  for (size_t k = 0; k < loop.size(); ++k) {
+    const Eigen::Vector2d a = loop[k], b = loop[(k + 1) % loop.size()];
+    const double len = (b - a).norm();
+    const double t = std::clamp((p - a).dot(b - a) / (len * len), 0.0, 1.0);
+    const double d = (a + (b - a) * t - p).norm();
+    if (d < best) best = d, best_s = s + t * len;
+    s += len;
+  }
+  return {best_s, best};
 }
 
 double World::MaxGrade() const {

@@ -201,6 +201,8 @@ struct World {
   // Point on the loop at arc length s (wrapped), and the loop's unit tangent there.
   Eigen::Vector2d LoopPoint(double s_m) const;
   Eigen::Vector2d LoopTangent(double s_m) const;
+  // Arc length of the loop point nearest xy, and the distance to it (m).
+  std::pair<double, double> NearestOnLoop(const Eigen::Vector2d& xy) const;
   // Largest terrain grade (rise over run) anywhere in the world.
   double MaxGrade() const;
 };

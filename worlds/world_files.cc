@@ -12,17 +12,6 @@ using Json = nlohmann::ordered_json;
 
 double Round(double v, double step = 1e-4) { return std::round(v / step) * step; }
 
-// Distance from p to the closed loop polyline.
-double DistanceToLoop(const World& world, const Eigen::Vector2d& p) {
-  double best = INFINITY;
-  for (size_t k = 0; k < world.loop.size(); ++k) {
-    const Eigen::Vector2d a = world.loop[k], b = world.loop[(k + 1) % world.loop.size()];
-    const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (a + (b - a) * t - p).norm());
-  }
-  return best;
-}
-
 }  // namespace
 
 int GeomCount(const World& world) {
@@ -95,7 +84,7 @@ Json WorldSummary(const World& world) {
   int near_loop = 0;
   for (const Pole& p : world.poles) {
     by_type[PoleTypeName(p.type)] = by_type[PoleTypeName(p.type)].get<int>() + 1;
-    near_loop += DistanceToLoop(world, p.position) <= 8.0;
+    near_loop += world.NearestOnLoop(p.position).second <= 8.0;
   }
   Json distractors = Json::object();
   for (DistractorType t : kDistractorTypes) distractors[DistractorTypeName(t)] = 0;

@@ -125,7 +125,6 @@ TEST(WorldGenerator, PolesStandOnSidewalksClearOfBuildingsStreetsAndEachOther) {
       ASSERT_TRUE(block.has_value()) << "pole " << p.id << " stands in a street";
       const Block& b = w.blocks[*block];
       // The whole base circle is on the block, and on its sidewalk band (not in the lot).
-      EXPECT_GE(-std::sqrt(b.curb_box.squaredExteriorDistance(p.position)), -1e-9);
       const Eigen::Vector2d to_curb = (p.position - b.curb_box.min()).cwiseMin(b.curb_box.max() - p.position);
       EXPECT_GE(to_curb.minCoeff(), p.radius_m) << "pole " << p.id << " overhangs the curb";
       EXPECT_FALSE(b.lot_box.contains(p.position)) << "pole " << p.id << " is inside the lot";
@@ -157,7 +156,6 @@ TEST(WorldGenerator, PedestriansWalkAtTheirSpeedsAsAFunctionOfTime) {
     // speed x time.
     const double d = (p.PositionAt(10.5) - p.PositionAt(10.0)).norm();
     EXPECT_LE(d, std::abs(p.speed_mps) * 0.5 + 1e-9);
-    EXPECT_EQ(p.PositionAt(3.25), p.PositionAt(3.25));
   }
   EXPECT_EQ(walking, w.spec.pedestrians.walking);
 }

@@ -89,6 +89,7 @@ TEST(GpsModel, ErrorIsLargerNearFacadesThanInTheOpenAndTheReceiverUnderstatesIt)
   const worlds::World w = World("gps_triangle");
   const robot::GpsSpec spec = Robot("trike").gps.at(0);
   // A point 1 m in front of a facade, and a corner of the park far from buildings and trees.
+  ASSERT_FALSE(w.buildings.empty());
   const worlds::Building& b = w.buildings.front();
   const Eigen::Vector2d near_facade(b.footprint.center().x(), b.footprint.min().y() - 1.0);
   const Eigen::Vector2d open(-25.0, -25.0);
@@ -115,7 +116,6 @@ TEST(GpsModel, ErrorIsLargerNearFacadesThanInTheOpenAndTheReceiverUnderstatesIt)
   EXPECT_GT(e_near, 2.0 * e_open) << "near " << e_near << " m, open " << e_open << " m";
   EXPECT_LT(rep_near, 0.7 * e_near) << "optimistic where multipath is worst";
   EXPECT_GT(rep_open, 0.8 * e_open) << "honest in the open";
-  EXPECT_GT(w.buildings.size(), 0u);
 }
 
 }  // namespace sws::sim

@@ -38,6 +38,8 @@ Simulation::Simulation(const worlds::World& world, const robot::RobotSpec& robot
   control_ = std::make_unique<MotionControl>(robot.base, model_.get());
   step_ns_ = Duration::Seconds(config.timestep_s).nanoseconds();
   robot_body_ = mj_name2id(model_.get(), mjOBJ_BODY, "robot");
+  root_dof_ = model_->jnt_dofadr[mj_name2id(model_.get(), mjOBJ_JOINT, "robot_root")];
+  for (int i = 0; i < model_->nsite; ++i) site_ids_.emplace(mj_id2name(model_.get(), mjOBJ_SITE, i), i);
   const bool tricycle = robot.base.kinematics == "tricycle";
   left_qpos_ = JointQpos(model_.get(), tricycle ? "robot_rear_left_wheel" : "robot_left_wheel");
   right_qpos_ = JointQpos(model_.get(), tricycle ? "robot_rear_right_wheel" : "robot_right_wheel");
@@ -95,16 +97,16 @@ msgs::PoseStamped Simulation::GroundTruth() const {
   out.parent_from_child = MapFromBase();
   // cvel is (angular, linear) at the body's centre of mass subtree frame; use qvel of the free
   // joint instead: linear velocity in the world frame, angular in the body frame.
-  const int root = mj_name2id(model_.get(), mjOBJ_JOINT, "robot_root");
-  const mjtNum* v = data_->qvel + model_->jnt_dofadr[root];
+  const mjtNum* v = data_->qvel + root_dof_;
   out.linear_velocity_mps = {v[0], v[1], v[2]};
   out.angular_velocity_radps = out.parent_from_child.rotation() * Eigen::Vector3d(v[3], v[4], v[5]);
   return out;
 }
 
 Rigid3d Simulation::MapFromSite(const std::string& name) const {
-  const int s = mj_name2id(model_.get(), mjOBJ_SITE, name.c_str());
-  SWS_CHECK(s >= 0, "unknown site " + name);
+  const auto it = site_ids_.find(name);
+  SWS_CHECK(it != site_ids_.end(), "unknown site " + name);
+  const int s = it->second;
   const mjtNum* p = data_->site_xpos + 3 * s;
   const mjtNum* m = data_->site_xmat + 9 * s;
   Eigen::Matrix3d r;

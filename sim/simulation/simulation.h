@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <string>
+#include <unordered_map>
 
 #include "robot/robot_spec.h"
 #include "sim/model/model_loader.h"
@@ -70,6 +71,8 @@ class Simulation {
   int64_t step_ns_ = 0;
   int64_t step_count_ = 0;
   int robot_body_ = -1;
+  int root_dof_ = -1;                              // first dof of the robot's free joint
+  std::unordered_map<std::string, int> site_ids_;  // sensor mounts, looked up every step
   int left_qpos_ = -1;
   int right_qpos_ = -1;
   int first_pedestrian_mocap_ = 0;
