@@ -9,3 +9,22 @@ target_compile_definitions(world_benchmark PRIVATE SWS_SOURCE_DIR="${PROJECT_SOU
 
 add_executable(log_benchmark log_benchmark.cc)
 target_link_libraries(log_benchmark PRIVATE stack_log benchmark::benchmark sws_warnings)
+
+# Victoria Park EKF SLAM quality and speed (bench/victoria_park_benchmark.cc); reads
+# ../shared/datasets/victoria_park and skips when it is absent.
+add_executable(victoria_park_benchmark victoria_park_benchmark.cc)
+target_link_libraries(victoria_park_benchmark PRIVATE stack_mapping stack_localization stack_import CLI11::CLI11
+                      nlohmann_json::nlohmann_json sws_warnings)
+target_compile_definitions(victoria_park_benchmark PRIVATE SWS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Pole detection quality on the real ACFR Car Park set (skips when ../shared/datasets is absent).
+add_executable(car_park_benchmark car_park_benchmark.cc)
+target_link_libraries(car_park_benchmark PRIVATE stack_import stack_perception_2d stack_localization fmt::fmt sws_warnings)
+target_compile_definitions(car_park_benchmark PRIVATE SWS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Car Park EKF SLAM against the 15 surveyed poles (bench/car_park_slam_benchmark.cc); reads
+# ../shared/datasets/acfr_car_park and skips when it is absent.
+add_executable(car_park_slam_benchmark car_park_slam_benchmark.cc)
+target_link_libraries(car_park_slam_benchmark PRIVATE stack_mapping stack_localization stack_import stack_perception_2d
+                      CLI11::CLI11 nlohmann_json::nlohmann_json sws_warnings)
+target_compile_definitions(car_park_slam_benchmark PRIVATE SWS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

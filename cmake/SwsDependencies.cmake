@@ -12,6 +12,10 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
 find_package(SQLite3 REQUIRED)
+# PCL: only the components the segmentation uses; without VTK disabled the generate step fails
+# on VTK/MPI (DESIGN.md). Code including PCL headers lives in stack/perception's few PCL files.
+set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)
+find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search sample_consensus segmentation)
 
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)

@@ -48,7 +48,9 @@ RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, 
                 {"laps", std::to_string(o.laps)},
                 {"reverse", o.reverse ? "true" : "false"},
                 {"world_seed", std::to_string(spec.seed)},
-                {"world_spec", JsonArchive::ToJson(spec).dump()}};
+                {"world_spec", JsonArchive::ToJson(spec).dump()},
+                // The map frame's geographic origin: what turns GPS fixes into map metres.
+                {"map_origin", JsonArchive::ToJson(spec.origin).dump()}};
   io::LogWriter log(o.out, meta);
   LogRecorder recorder(log, robot);
 

@@ -11,6 +11,8 @@ packages=(
   libmujoco-dev libqhull-dev libosmesa6-dev ffmpeg
   # math, geodesy
   libeigen3-dev libgeographiclib-dev
+  # point clouds (PCL 1.13: about 400 packages, 2 min; --no-install-recommends keeps it lean)
+  libpcl-dev
   # configuration, command line, logging, data
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   libsqlite3-dev libpng-dev zlib1g-dev

@@ -1,6 +1,8 @@
 add_subdirectory(common)
 add_subdirectory(msgs)
 add_subdirectory(io)
+add_subdirectory(perception)
+add_subdirectory(localization)
 add_subdirectory(mapping)
 
 # Layering rule (DESIGN.md): no stack_* target may link a sim_*, worlds_* or robot_* target.

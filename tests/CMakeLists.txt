@@ -10,3 +10,8 @@ add_test(NAME cli_generate_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_record_log_clip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/record_test.sh $<TARGET_FILE:sws>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# Importing the real ACFR sets (skipped when ../shared/datasets is absent).
+add_test(NAME cli_import_datasets
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_test.sh $<TARGET_FILE:sws> ${PROJECT_SOURCE_DIR}/../shared/datasets
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_import_datasets PROPERTIES SKIP_RETURN_CODE 77)

@@ -1,7 +1,10 @@
 #include "worlds/world_files.h"
 
 #include <cmath>
+#include <fmt/format.h>
+#include <set>
 
+#include "stack/common/random.h"
 #include "stack/common/version.h"
 #include "stack/io/geojson.h"
 
@@ -37,6 +40,56 @@ Json LandmarksGeoJson(const World& world) {
   }
   return io::GeoJsonCollection(world.frame, std::move(features),
                                {{"name", world.spec.name}, {"seed", world.seed}, {"kind", "ground_truth_landmarks"}});
+}
+
+Json DistractorsGeoJson(const World& world) {
+  Json features = Json::array();
+  for (const Distractor& d : world.distractors) {
+    features.push_back(io::GeoJsonPoint(world.frame, d.position,
+                                        {{"type", DistractorTypeName(d.type)},
+                                         {"x_m", Round(d.position.x())},
+                                         {"y_m", Round(d.position.y())},
+                                         {"pole_id", d.pole_id}}));
+  }
+  return io::GeoJsonCollection(world.frame, std::move(features),
+                               {{"name", world.spec.name}, {"seed", world.seed}, {"kind", "ground_truth_distractors"}});
+}
+
+std::string AnchorsYaml(const World& world, double sigma_m) {
+  // Block corners within a few metres of the loop: where the paper tagged one landmark each.
+  RandomStream random(world.seed, "anchors");
+  std::string out = fmt::format(
+      "# Satellite-tagged landmarks for the map refinement (paper section 4.3): one pole near each\n"
+      "# block corner the loop passes, its position perturbed like a click on a satellite image\n"
+      "# (sigma {} m per axis). Written by `sws world generate`; truth_pole_id is for evaluation only.\n"
+      "world: {}\nseed: {}\nanchors:\n",
+      sigma_m, world.spec.name, world.seed);
+  std::set<int> used;
+  int count = 0;
+  for (const Block& b : world.blocks) {
+    const Eigen::Vector2d lo = b.curb_box.min(), hi = b.curb_box.max();
+    for (const Eigen::Vector2d& corner : {lo, Eigen::Vector2d(hi.x(), lo.y()), hi, Eigen::Vector2d(lo.x(), hi.y())}) {
+      if (world.loop.empty() || world.NearestOnLoop(corner).second > 4.0) continue;
+      const Pole* best = nullptr;
+      for (const Pole& p : world.poles) {
+        const double d = (p.position - corner).norm();
+        if (d < 12.0 && !used.count(p.id) && !p.bike_chained && !p.bagged &&
+            (!best || d < (best->position - corner).norm()))
+          best = &p;
+      }
+      if (!best) continue;
+      used.insert(best->id);
+      const Eigen::Vector2d clicked = best->position + Eigen::Vector2d(random.Normal(0, sigma_m), random.Normal(0, sigma_m));
+      const LatLon ll = world.frame.ToGeographic(clicked);
+      out += fmt::format(
+          "  - name: \"block {},{} corner, {} {}\"\n    latitude_deg: {:.9f}\n    longitude_deg: {:.9f}\n"
+          "    sigma_m: {}\n    truth_pole_id: {}\n",
+          b.column, b.row, PoleTypeName(best->type), best->id, ll.latitude_deg, ll.longitude_deg, sigma_m, best->id);
+      ++count;
+    }
+  }
+  if (count == 0) out += "  []\n";
+  return out;
 }
 
 Json RouteGeoJson(const World& world) {

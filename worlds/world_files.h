@@ -3,6 +3,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "worlds/world.h"
 
@@ -12,6 +13,12 @@ namespace sws::worlds {
 nlohmann::ordered_json LandmarksGeoJson(const World& world);
 // Nodes, directed edges and destinations of the route network, and the loop.
 nlohmann::ordered_json RouteGeoJson(const World& world);
+// A Point per distractor (facade corners, window and door supports, fence posts, people, benches,
+// bikes): what a pole detector may mistake for a pole. `sws map eval` names false positives by it.
+nlohmann::ordered_json DistractorsGeoJson(const World& world);
+// anchors.yaml: one pole near each block corner the loop passes, its position perturbed by
+// N(0, sigma_m^2) per axis like a click on a satellite image (seeded by the world seed).
+std::string AnchorsYaml(const World& world, double sigma_m);
 // Summary figures of the world (world.json).
 nlohmann::ordered_json WorldSummary(const World& world);
 

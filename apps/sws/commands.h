@@ -12,5 +12,7 @@ void AddSimCommand(CLI::App& app);
 void AddLogCommand(CLI::App& app);
 void AddClipCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
+void AddMapCommand(CLI::App& app);
+void AddImportCommand(CLI::App& app);
 
 }  // namespace sws::app

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   sws::app::AddLogCommand(app);
   sws::app::AddClipCommand(app);
   sws::app::AddBenchCommand(app);
+  sws::app::AddMapCommand(app);
+  sws::app::AddImportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

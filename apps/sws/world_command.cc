@@ -23,6 +23,7 @@ struct GenerateOptions {
   std::string spec_file;
   std::string out_dir;
   std::optional<uint64_t> seed;
+  double anchor_sigma_m = 0.3;
 };
 
 void RunGenerate(const GenerateOptions& o) {
@@ -38,6 +39,8 @@ void RunGenerate(const GenerateOptions& o) {
   out.Add("world.xml", mjcf);
   out.Add("landmarks.geojson", worlds::LandmarksGeoJson(world).dump(1) + "\n");
   out.Add("route.geojson", worlds::RouteGeoJson(world).dump(1) + "\n");
+  out.Add("distractors.geojson", worlds::DistractorsGeoJson(world).dump(1) + "\n");
+  out.Add("anchors.yaml", worlds::AnchorsYaml(world, o.anchor_sigma_m));
   out.Add("world.json", summary.dump(2) + "\n");
   out.Commit();
   spdlog::info("generated {} in {:.3f} s", spec.name, generate_s);
@@ -83,10 +86,13 @@ void AddWorldCommand(CLI::App& app) {
   world->require_subcommand(1);
 
   auto generate = std::make_shared<GenerateOptions>();
-  CLI::App* gen = world->add_subcommand("generate", "Generate a world: DIR/world.xml, landmarks.geojson, route.geojson, world.json");
+  CLI::App* gen = world->add_subcommand("generate", "Generate a world: DIR/world.xml, landmarks.geojson, route.geojson, distractors.geojson, anchors.yaml, world.json");
   gen->add_option("spec", generate->spec_file, "World spec YAML (e.g. worlds/lehigh_loop.yaml)")->required();
   gen->add_option("--out", generate->out_dir, "Output folder (created if missing)")->required();
   gen->add_option("--seed", generate->seed, "Seed (default: the spec's seed)");
+  gen->add_option("--anchor-sigma", generate->anchor_sigma_m, "Std. dev. of the anchors' satellite-click error per axis (m)")
+      ->check(CLI::Range(0.0, 10.0))
+      ->default_val(0.3);
   gen->callback([generate] { RunGenerate(*generate); });
 
   auto render = std::make_shared<RenderOptions>();

@@ -12,3 +12,6 @@ sws_library(stack_log
 sws_test(stack_log_test
   SOURCES swslog_test.cc
   DEPS stack_log)
+
+# Importers of real datasets (stack/io/import/).
+add_subdirectory(import)

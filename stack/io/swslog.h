@@ -18,8 +18,10 @@
 #include "stack/msgs/imu.h"
 #include "stack/msgs/laser_scan.h"
 #include "stack/msgs/point_cloud.h"
+#include "stack/msgs/pole_detections.h"
 #include "stack/msgs/pose.h"
 #include "stack/msgs/servo_angle.h"
+#include "stack/msgs/speed_steering.h"
 #include "stack/msgs/velocity_command.h"
 #include "stack/msgs/wheel_ticks.h"
 
@@ -39,11 +41,14 @@ enum class MessageType {
   kServoAngle,
   kVelocityCommand,
   kPoseStamped,
+  kSpeedSteering,
+  kPoleDetections,
 };
 
 // One message of any loggable type; the alternatives are in MessageType order.
 using LogMessage = std::variant<msgs::LaserScan, msgs::PointCloud, msgs::DepthImage, msgs::WheelTicks, msgs::Imu,
-                                msgs::GpsFix, msgs::ServoAngle, msgs::VelocityCommand, msgs::PoseStamped>;
+                                msgs::GpsFix, msgs::ServoAngle, msgs::VelocityCommand, msgs::PoseStamped,
+                                msgs::SpeedSteering, msgs::PoleDetections>;
 
 // "LaserScan", "PointCloud", ... (the struct names in stack/msgs/).
 std::string_view MessageTypeName(MessageType type);

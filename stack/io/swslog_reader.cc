@@ -276,5 +276,7 @@ template std::vector<msgs::GpsFix> LogReader::Read(std::string_view, const TimeR
 template std::vector<msgs::ServoAngle> LogReader::Read(std::string_view, const TimeRange&) const;
 template std::vector<msgs::VelocityCommand> LogReader::Read(std::string_view, const TimeRange&) const;
 template std::vector<msgs::PoseStamped> LogReader::Read(std::string_view, const TimeRange&) const;
+template std::vector<msgs::SpeedSteering> LogReader::Read(std::string_view, const TimeRange&) const;
+template std::vector<msgs::PoleDetections> LogReader::Read(std::string_view, const TimeRange&) const;
 
 }  // namespace sws::io

@@ -124,5 +124,7 @@ extern template std::vector<msgs::GpsFix> LogReader::Read(std::string_view, cons
 extern template std::vector<msgs::ServoAngle> LogReader::Read(std::string_view, const TimeRange&) const;
 extern template std::vector<msgs::VelocityCommand> LogReader::Read(std::string_view, const TimeRange&) const;
 extern template std::vector<msgs::PoseStamped> LogReader::Read(std::string_view, const TimeRange&) const;
+extern template std::vector<msgs::SpeedSteering> LogReader::Read(std::string_view, const TimeRange&) const;
+extern template std::vector<msgs::PoleDetections> LogReader::Read(std::string_view, const TimeRange&) const;
 
 }  // namespace sws::io

@@ -17,9 +17,9 @@ namespace sws::io {
 
 namespace {
 
-constexpr std::array<std::string_view, 9> kTypeNames = {
-    "LaserScan", "PointCloud", "DepthImage", "WheelTicks", "Imu", "GpsFix", "ServoAngle", "VelocityCommand",
-    "PoseStamped"};
+constexpr std::array<std::string_view, 11> kTypeNames = {
+    "LaserScan",   "PointCloud",    "DepthImage",     "WheelTicks", "Imu", "GpsFix", "ServoAngle", "VelocityCommand",
+    "PoseStamped", "SpeedSteering", "PoleDetections"};
 static_assert(kTypeNames.size() == std::variant_size_v<LogMessage>);
 
 }  // namespace
@@ -101,6 +101,9 @@ const std::vector<Column> kPoseStamped = {{"x_m", "REAL"},
                                           {"angular_velocity_x_radps", "REAL"},
                                           {"angular_velocity_y_radps", "REAL"},
                                           {"angular_velocity_z_radps", "REAL"}};
+const std::vector<Column> kSpeedSteering = {{"speed_mps", "REAL"}, {"steering_rad", "REAL"}};
+// detections: 3n float64 (range_m, bearing_rad, radius_m per pole), so values read back exactly.
+const std::vector<Column> kPoleDetections = {{"detection_count", "INTEGER"}, {"detections", "BLOB"}};
 
 // Little-endian float32 arrays. On a little-endian host the message's own storage is bound.
 size_t BindFloats(Statement& s, int i, const float* data, size_t n, BindScratch& scratch) {
@@ -117,6 +120,23 @@ size_t BindFloats(Statement& s, int i, const float* data, size_t n, BindScratch&
     s.BindBlob(i, buf.data(), n * sizeof(float));
   }
   return n * sizeof(float);
+}
+
+// Little-endian float64 arrays, as BindFloats.
+size_t BindDoubles(Statement& s, int i, const double* data, size_t n, BindScratch& scratch) {
+  if constexpr (std::endian::native == std::endian::little) {
+    s.BindBlob(i, data, n * sizeof(double));
+  } else {
+    std::vector<double>& buf = scratch.double_buffers.emplace_back(n);
+    for (size_t k = 0; k < n; ++k) {
+      uint64_t u;
+      std::memcpy(&u, data + k, 8);
+      u = __builtin_bswap64(u);
+      std::memcpy(&buf[k], &u, 8);
+    }
+    s.BindBlob(i, buf.data(), n * sizeof(double));
+  }
+  return n * sizeof(double);
 }
 
 [[noreturn]] void FailRow(const Statement& s, const RowContext& where, const std::string& what) {
@@ -143,6 +163,31 @@ std::vector<float> ReadFloats(const Statement& s, int col, int64_t expected, con
       std::memcpy(&u, &f, 4);
       u = ((u & 0xFFu) << 24) | ((u & 0xFF00u) << 8) | ((u >> 8) & 0xFF00u) | (u >> 24);
       std::memcpy(&f, &u, 4);
+    }
+  }
+  return out;
+}
+
+// Reads a float64 BLOB of exactly `expected` values.
+std::vector<double> ReadDoubles(const Statement& s, int col, int64_t expected, const RowContext& where,
+                                std::string_view column) {
+  if (s.IsNull(col)) FailRow(s, where, fmt::format("{} is NULL", column));
+  const std::string_view blob = s.Blob(col);
+  if (blob.size() % sizeof(double) != 0) {
+    FailRow(s, where, fmt::format("{} has {} bytes, not a whole number of float64", column, blob.size()));
+  }
+  const size_t n = blob.size() / sizeof(double);
+  if (static_cast<int64_t>(n) != expected) {
+    FailRow(s, where, fmt::format("{} holds {} values, expected {}", column, n, expected));
+  }
+  std::vector<double> out(n);
+  if (n > 0) std::memcpy(out.data(), blob.data(), blob.size());
+  if constexpr (std::endian::native != std::endian::little) {
+    for (double& d : out) {
+      uint64_t u;
+      std::memcpy(&u, &d, 8);
+      u = __builtin_bswap64(u);
+      std::memcpy(&d, &u, 8);
     }
   }
   return out;
@@ -182,6 +227,8 @@ const std::vector<Column>& ColumnsOf(MessageType type) {
     case MessageType::kServoAngle: return kServoAngle;
     case MessageType::kVelocityCommand: return kVelocityCommand;
     case MessageType::kPoseStamped: return kPoseStamped;
+    case MessageType::kSpeedSteering: return kSpeedSteering;
+    case MessageType::kPoleDetections: return kPoleDetections;
   }
   SWS_CHECK(false, "unknown message type");
 }
@@ -297,6 +344,19 @@ size_t Bind(Statement& s, const msgs::PoseStamped& m, BindScratch&) {
   return 0;
 }
 
+size_t Bind(Statement& s, const msgs::SpeedSteering& m, BindScratch&) {
+  s.BindDouble(2, m.speed_mps);
+  s.BindDouble(3, m.steering_rad);
+  return 0;
+}
+
+size_t Bind(Statement& s, const msgs::PoleDetections& m, BindScratch& scratch) {
+  static_assert(sizeof(msgs::PoleDetection) == 3 * sizeof(double), "PoleDetection must be three packed doubles");
+  s.BindInt(2, static_cast<int64_t>(m.detections.size()));
+  return BindDoubles(s, 3, m.detections.empty() ? nullptr : &m.detections.front().range_m, 3 * m.detections.size(),
+                     scratch);
+}
+
 // ---- Decode: column 0 is seq, 1 is t_ns, then ColumnsOf order.
 
 LogMessage Decode(const Statement& s, MessageType type, const RowContext& where) {
@@ -395,6 +455,23 @@ LogMessage Decode(const Statement& s, MessageType type, const RowContext& where)
       // column 9, yaw_rad, is derived (for sqlite3 users) and not read back.
       m.linear_velocity_mps = ReadVec3(s, 10);
       m.angular_velocity_radps = ReadVec3(s, 13);
+      return m;
+    }
+    case MessageType::kSpeedSteering: {
+      msgs::SpeedSteering m;
+      m.stamp = stamp;
+      m.speed_mps = s.Double(2);
+      m.steering_rad = s.Double(3);
+      return m;
+    }
+    case MessageType::kPoleDetections: {
+      msgs::PoleDetections m;
+      m.stamp = stamp;
+      m.frame_id = where.frame_id;
+      const int64_t n = Count(s, 2, where, "detection_count");
+      const std::vector<double> v = ReadDoubles(s, 3, 3 * n, where, "detections");
+      m.detections.resize(static_cast<size_t>(n));
+      for (size_t i = 0; i < m.detections.size(); ++i) m.detections[i] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
       return m;
     }
   }

@@ -31,6 +31,7 @@ std::string SelectSql(std::string_view name, MessageType type);
 // must live until the statement has been stepped.
 struct BindScratch {
   std::vector<std::vector<float>> buffers;
+  std::vector<std::vector<double>> double_buffers;
 };
 
 // Binds parameters 2.. of an InsertSql statement (the caller binds seq and t_ns). Returns the
@@ -44,6 +45,8 @@ size_t Bind(sqlite::Statement& s, const msgs::GpsFix& m, BindScratch& scratch);
 size_t Bind(sqlite::Statement& s, const msgs::ServoAngle& m, BindScratch& scratch);
 size_t Bind(sqlite::Statement& s, const msgs::VelocityCommand& m, BindScratch& scratch);
 size_t Bind(sqlite::Statement& s, const msgs::PoseStamped& m, BindScratch& scratch);
+size_t Bind(sqlite::Statement& s, const msgs::SpeedSteering& m, BindScratch& scratch);
+size_t Bind(sqlite::Statement& s, const msgs::PoleDetections& m, BindScratch& scratch);
 
 // Where a row comes from, for error messages and for the frames a row does not store.
 struct RowContext {

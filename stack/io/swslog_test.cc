@@ -145,6 +145,16 @@ msgs::PoseStamped Pose(RandomStream& rng, Time t) {
   return p;
 }
 
+msgs::PoleDetections Poles(RandomStream& rng, Time t, size_t n) {
+  msgs::PoleDetections p;
+  p.stamp = t;
+  p.frame_id = "lidar_rear";
+  for (size_t i = 0; i < n; ++i) {
+    p.detections.push_back({rng.Uniform(0.5, 40.0), rng.Uniform(-1.57, 1.57), i % 4 == 3 ? -1.0 : rng.Uniform(0.02, 0.7)});
+  }
+  return p;
+}
+
 using Expected = std::map<std::string, std::vector<LogMessage>>;
 
 // Writes every message type, ~3 s of data, interleaved in time; returns what was written.
@@ -161,6 +171,8 @@ Expected WriteSample(const fs::path& file, const LogWriterOptions& options = {})
   w.AddStream("cmd_vel", MessageType::kVelocityCommand, "base_link");
   w.AddStream("ground_truth", MessageType::kPoseStamped, "map", "base_link");
   w.AddStream("empty_stream", MessageType::kImu, "imu");
+  w.AddStream("odometry", MessageType::kSpeedSteering, "base_link");
+  w.AddStream("poles", MessageType::kPoleDetections, "lidar_rear");
   Expected out;
   auto put = [&](const std::string& stream, const auto& msg) {
     w.Write(stream, msg);
@@ -174,6 +186,8 @@ Expected WriteSample(const fs::path& file, const LogWriterOptions& options = {})
     if (k % 3 == 0) put("servo", msgs::ServoAngle{t, rng.Uniform(-0.09, 0.09)});
     if (k % 5 == 0) put("cmd_vel", msgs::VelocityCommand{t, rng.Uniform(0, 1.5), rng.Normal(0, 0.3)});
     if (k % 25 == 0) put("gps", Gps(rng, t));
+    if (k % 4 == 0) put("odometry", msgs::SpeedSteering{t, rng.Uniform(-0.5, 6.0), rng.Uniform(-0.6, 0.6)});
+    if (k % 21 == 0) put("poles", Poles(rng, t, k == 21 ? 0 : static_cast<size_t>(rng.UniformInt(1, 18))));
     if (k % 3 == 1) {  // ~33 Hz; an empty scan and one with intensities among them
       const size_t beams = k == 4 ? 0 : 1081;
       put("lidar_front", Scan(rng, t, beams, k % 9 == 1));
@@ -265,6 +279,21 @@ void ExpectSame(const msgs::PoseStamped& a, const msgs::PoseStamped& b) {
   EXPECT_EQ(a.linear_velocity_mps, b.linear_velocity_mps);
   EXPECT_EQ(a.angular_velocity_radps, b.angular_velocity_radps);
 }
+void ExpectSame(const msgs::SpeedSteering& a, const msgs::SpeedSteering& b) {
+  EXPECT_EQ(a.stamp, b.stamp);
+  EXPECT_EQ(a.speed_mps, b.speed_mps);
+  EXPECT_EQ(a.steering_rad, b.steering_rad);
+}
+void ExpectSame(const msgs::PoleDetections& a, const msgs::PoleDetections& b) {
+  EXPECT_EQ(a.stamp, b.stamp);
+  EXPECT_EQ(a.frame_id, b.frame_id);
+  ASSERT_EQ(a.detections.size(), b.detections.size());
+  for (size_t i = 0; i < a.detections.size(); ++i) {
+    EXPECT_EQ(a.detections[i].range_m, b.detections[i].range_m) << i;
+    EXPECT_EQ(a.detections[i].bearing_rad, b.detections[i].bearing_rad) << i;
+    EXPECT_EQ(a.detections[i].radius_m, b.detections[i].radius_m) << i;
+  }
+}
 void ExpectSame(const LogMessage& a, const LogMessage& b) {
   ASSERT_EQ(a.index(), b.index());
   std::visit([&](const auto& x) { ExpectSame(x, std::get<std::decay_t<decltype(x)>>(b)); }, a);
@@ -298,7 +327,12 @@ TEST(SwsLog, RoundTripEveryMessageType) {
   ExpectStreamReadsBack<msgs::ServoAngle>(log, expected, "servo");
   ExpectStreamReadsBack<msgs::VelocityCommand>(log, expected, "cmd_vel");
   ExpectStreamReadsBack<msgs::PoseStamped>(log, expected, "ground_truth");
+  ExpectStreamReadsBack<msgs::SpeedSteering>(log, expected, "odometry");
+  ExpectStreamReadsBack<msgs::PoleDetections>(log, expected, "poles");
   EXPECT_TRUE(log.Read<msgs::Imu>("empty_stream").empty());
+  EXPECT_TRUE(log.Read<msgs::PoleDetections>("poles")[1].detections.empty());
+  EXPECT_EQ(log.Stream("poles").type_name, "PoleDetections");
+  EXPECT_EQ(log.Stream("odometry").type_name, "SpeedSteering");
 
   // The awkward cases really are in the sample.
   const auto scans = log.Read<msgs::LaserScan>("lidar_front");
@@ -325,7 +359,7 @@ TEST(SwsLog, StreamsTableAndMetadata) {
   EXPECT_EQ(nlohmann::json::parse(*log.Metadata("sensor_configs"))["lidar_front"]["beams"], 1081);
   EXPECT_FALSE(log.Metadata("nope"));
 
-  ASSERT_EQ(log.streams().size(), 10u);
+  ASSERT_EQ(log.streams().size(), 12u);
   EXPECT_TRUE(std::is_sorted(log.streams().begin(), log.streams().end(),
                              [](const StreamInfo& a, const StreamInfo& b) { return a.name < b.name; }));
   const StreamInfo& imu = log.Stream("imu");
@@ -659,7 +693,7 @@ TEST(SwsLogSummary, TextAndJson) {
   EXPECT_DOUBLE_EQ(j["duration_s"].get<double>(), 2.99);
   EXPECT_EQ(j["metadata"]["world"], "tiny");
   EXPECT_EQ(j["metadata"]["sensor_configs"]["lidar_front"]["beams"], 1081);
-  ASSERT_EQ(j["streams"].size(), 10u);
+  ASSERT_EQ(j["streams"].size(), 12u);
   bool found = false;
   for (const auto& st : j["streams"]) {
     if (st["name"] == "imu") {
@@ -676,6 +710,35 @@ TEST(SwsLogSummary, TextAndJson) {
   }
   EXPECT_TRUE(found);
   ExpectInputError([&] { SummarizeLog(file.parent_path() / "nope.swslog"); }, {"nope.swslog"});
+}
+
+TEST(SwsLogWriter, PoleDetectionsFrameAndCorruptBlob) {
+  const fs::path dir = TempDir("poles");
+  {
+    LogWriter w(dir / "run.swslog", SampleMetadata());
+    w.AddStream("trees", MessageType::kPoleDetections, "laser");
+    msgs::PoleDetections p{Time::FromSeconds(1), "laser", {{10.0, 0.5, 0.2}}};
+    w.Write("trees", p);
+    p.frame_id = "other";
+    ExpectInputError([&] { w.Write("trees", p); }, {"trees", "frame_id 'laser'", "'other'"});
+    p.frame_id = "";  // an empty frame takes the stream's
+    p.stamp = Time::FromSeconds(2);
+    w.Write("trees", p);
+    w.Finish();
+  }
+  const auto trees = LogReader(dir / "run.swslog").Read<msgs::PoleDetections>("trees");
+  ASSERT_EQ(trees.size(), 2u);
+  EXPECT_EQ(trees[1].frame_id, "laser");
+  EXPECT_EQ(trees[1].detections[0].radius_m, 0.2);
+  // A detections BLOB shorter than its count says is an InputError naming the stream and row.
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open((dir / "run.swslog").c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, "UPDATE trees SET detection_count = 2 WHERE seq = 1", nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(db);
+  }
+  ExpectInputError([&] { LogReader(dir / "run.swslog").Read<msgs::PoleDetections>("trees"); },
+                   {"run.swslog", "'trees'", "seq 1", "detections holds 3 values, expected 6"});
 }
 
 }  // namespace sws::io

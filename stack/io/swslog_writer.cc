@@ -31,6 +31,7 @@ std::string FrameOf(const msgs::LaserScan& m) { return m.frame_id; }
 std::string FrameOf(const msgs::PointCloud& m) { return m.frame_id; }
 std::string FrameOf(const msgs::DepthImage& m) { return m.frame_id; }
 std::string FrameOf(const msgs::Imu& m) { return m.frame_id; }
+std::string FrameOf(const msgs::PoleDetections& m) { return m.frame_id; }
 template <class T>
 std::string FrameOf(const T&) {
   return {};
@@ -144,6 +145,7 @@ struct LogWriter::Impl {
     const size_t bytes = schema::Bind(s.insert, m, scratch);
     s.insert.Run();
     scratch.buffers.clear();
+    scratch.double_buffers.clear();
 
     if (s.count == 0) s.first = m.stamp;
     s.last = m.stamp;
@@ -297,6 +299,8 @@ void LogWriter::Write(std::string_view stream, const msgs::GpsFix& m) { impl_->W
 void LogWriter::Write(std::string_view stream, const msgs::ServoAngle& m) { impl_->Write(stream, m); }
 void LogWriter::Write(std::string_view stream, const msgs::VelocityCommand& m) { impl_->Write(stream, m); }
 void LogWriter::Write(std::string_view stream, const msgs::PoseStamped& m) { impl_->Write(stream, m); }
+void LogWriter::Write(std::string_view stream, const msgs::SpeedSteering& m) { impl_->Write(stream, m); }
+void LogWriter::Write(std::string_view stream, const msgs::PoleDetections& m) { impl_->Write(stream, m); }
 void LogWriter::Write(std::string_view stream, const LogMessage& m) {
   std::visit([&](const auto& msg) { impl_->Write(stream, msg); }, m);
 }

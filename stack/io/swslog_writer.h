@@ -81,6 +81,8 @@ class LogWriter {
   void Write(std::string_view stream, const msgs::ServoAngle& m);
   void Write(std::string_view stream, const msgs::VelocityCommand& m);
   void Write(std::string_view stream, const msgs::PoseStamped& m);
+  void Write(std::string_view stream, const msgs::SpeedSteering& m);
+  void Write(std::string_view stream, const msgs::PoleDetections& m);
   void Write(std::string_view stream, const LogMessage& m);
 
   // Adds or replaces a metadata key (not schema_version) before Finish.

@@ -1,0 +1,49 @@
+// sws import car-park / victoria-park: real ACFR recordings into .swslog run logs
+// (docs/datasets.md). The dataset folder is checked in full before anything is written.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "apps/sws/commands.h"
+#include "stack/io/import/acfr_car_park.h"
+#include "stack/io/import/acfr_victoria_park.h"
+
+namespace sws::app {
+
+namespace {
+
+struct ImportOptions {
+  std::filesystem::path dir;
+  std::filesystem::path out;
+};
+
+void PrintSummary(const io::import::ImportSummary& s, const char* dataset) {
+  std::printf("imported %s: %.1f s (%.3f .. %.3f s)", dataset, s.end_s - s.start_s, s.start_s, s.end_s);
+  for (const auto& [name, count] : s.stream_counts) std::printf(", %s %lld", name.c_str(), static_cast<long long>(count));
+  std::printf(" -> %s\n", s.out.string().c_str());
+  std::printf("%s\n", s.Json().dump().c_str());
+}
+
+}  // namespace
+
+void AddImportCommand(CLI::App& app) {
+  CLI::App* import = app.add_subcommand("import", "Import real datasets into run logs (.swslog)");
+  import->require_subcommand(1);
+
+  auto car = std::make_shared<ImportOptions>();
+  CLI::App* car_park = import->add_subcommand(
+      "car-park", "ACFR Car Park: odometry, lidar (with tape flags as intensities), RTK GPS, surveyed poles");
+  car_park->add_option("dir", car->dir, "Dataset folder (holds text/laser.txt, ...)")->required();
+  car_park->add_option("--out", car->out, "Output log (.swslog); written only when complete")->required();
+  car_park->callback([car] { PrintSummary(io::import::ImportCarPark(car->dir, car->out), "ACFR Car Park"); });
+
+  auto vp = std::make_shared<ImportOptions>();
+  CLI::App* victoria = import->add_subcommand(
+      "victoria-park", "Sydney Victoria Park: odometry, raw GPS, the ACFR tree detections");
+  victoria->add_option("dir", vp->dir, "Dataset folder (holds text/odometry.txt, tree_detections/, ...)")->required();
+  victoria->add_option("--out", vp->out, "Output log (.swslog); written only when complete")->required();
+  victoria->callback([vp] { PrintSummary(io::import::ImportVictoriaPark(vp->dir, vp->out), "Victoria Park"); });
+}
+
+}  // namespace sws::app

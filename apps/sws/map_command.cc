@@ -1,0 +1,184 @@
+// `sws map build` and `sws map eval`: the mapping pipeline of paper section 4 on a trike log, and
+// its score against a generated world's ground truth (docs/map-files.md).
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "apps/sws/commands.h"
+#include "apps/sws/progress_bar.h"
+#include "stack/common/config.h"
+#include "stack/common/error.h"
+#include "stack/io/output_files.h"
+#include "stack/mapping/anchors_file.h"
+#include "stack/mapping/map_builder.h"
+#include "stack/mapping/map_evaluation.h"
+#include "stack/mapping/map_files.h"
+
+namespace sws::app {
+
+namespace {
+
+struct BuildOptions {
+  std::string log_file;
+  std::string out_dir;
+  std::string anchors_file;
+  std::string annotations_file;
+  std::string config_file;
+  bool trace = false;
+};
+
+double Round(double v, double step = 1e-4) { return std::round(v / step) * step; }
+
+// The pose track in the TUM format (t x y z qx qy qz qw per line), every 10th sample.
+std::string TumTrajectory(const mapping::PoseTrack& track) {
+  std::string out = "# timestamp_s x_m y_m z_m qx qy qz qw (map_from_base, sws map build)\n";
+  for (size_t i = 0; i < track.size(); i += 10) {
+    const mapping::PoseSample& p = track.samples()[i];
+    const Rigid3d pose = p.MapFromBase();
+    const Eigen::Quaterniond& q = pose.rotation();
+    out += fmt::format("{:.6f} {:.4f} {:.4f} {:.4f} {:.6f} {:.6f} {:.6f} {:.6f}\n", p.stamp.seconds(), pose.translation().x(),
+                       pose.translation().y(), pose.translation().z(), q.x(), q.y(), q.z(), q.w());
+  }
+  return out;
+}
+
+void RunBuild(const BuildOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const mapping::MapBuildConfig config =
+      o.config_file.empty() ? mapping::MapBuildConfig{} : LoadConfigFile<mapping::MapBuildConfig>(o.config_file);
+  io::LogReader log(o.log_file);
+  io::OutputDirectory out(o.out_dir);  // nothing appears in DIR unless every file is written
+  mapping::MapBuildResult r;
+  std::vector<mapping::ClusterTrace> trace;
+  {
+    ProgressBar bar("map build", "%");
+    r = mapping::BuildMap(log, config, [&](const std::string&, double f) { bar.Update(100 * f, 100); },
+                          o.trace ? &trace : nullptr);
+  }
+  const MapFrame frame(r.geometry.origin);
+  std::vector<mapping::Anchor> anchors;
+  if (!o.anchors_file.empty()) {
+    anchors = mapping::LoadAnchors(o.anchors_file, frame);
+    mapping::CheckAnchorIds(anchors, r.v1, o.anchors_file);
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  io::Json stages = io::Json::object();
+  for (const auto& [k, v] : r.stage_s) stages[k] = Round(v, 1e-3);
+  const mapping::SegmentationStats& s = r.segmentation;
+  io::Json segmentation = {{"scans", s.scans},          {"windows", s.windows},
+                           {"points", s.points},        {"clusters", s.clusters},
+                           {"verdicts", s.verdicts},    {"edge_rejected", s.edge_rejected},
+                           {"duplicates", s.duplicates}, {"candidates", r.candidates.size()},
+                           {"stage_s", {{"register", Round(s.register_s, 1e-3)},
+                                        {"ground", Round(s.ground_s, 1e-3)},
+                                        {"cluster", Round(s.cluster_s, 1e-3)},
+                                        {"gates", Round(s.gates_s, 1e-3)}}}};
+  io::Json summary = {{"log", o.log_file},
+                      {"log_duration_s", Round(r.log_duration_s, 1e-3)},
+                      {"trajectory_length_m", Round(r.poses.track.LengthM(), 1e-2)},
+                      {"gps_updates", r.poses.gps_updates},
+                      {"attitude_updates", r.poses.attitude_updates},
+                      {"pose_rmse_m", Round(r.pose_rmse_m)},
+                      {"pose_max_error_m", Round(r.pose_max_error_m)},
+                      {"landmarks_v1", r.v1.size()},
+                      {"landmarks_v2", r.v2.size()},
+                      {"refinement", r.refinement},
+                      {"anchors", anchors.size()},
+                      {"segmentation", segmentation},
+                      {"stage_s", stages},
+                      {"wall_s", Round(wall_s, 1e-3)},
+                      {"speed_vs_real_time", Round(r.log_duration_s / std::max(wall_s, 1e-9), 1e-2)},
+                      {"config", JsonArchive::ToJson(config)}};
+  out.Add("landmarks_v1.geojson", mapping::LandmarkMapGeoJson(frame, r.v1, "landmark_map_v1").dump(1) + "\n");
+  out.Add("landmarks.geojson", mapping::LandmarkMapGeoJson(frame, r.v2, "landmark_map_v2").dump(1) + "\n");
+  out.Add("map.json", summary.dump(2) + "\n");
+  out.Add("trajectory.tum", TumTrajectory(r.poses.track));
+  if (o.trace) {
+    io::Json features = io::Json::array();
+    for (const mapping::ClusterTrace& c : trace)
+      features.push_back(io::GeoJsonPoint(frame, c.centroid_m.head<2>(),
+                                          {{"verdict", c.verdict}, {"sensor", c.sensor}, {"window", c.window},
+                                           {"x_m", Round(c.centroid_m.x())}, {"y_m", Round(c.centroid_m.y())},
+                                           {"points", c.shape.points}, {"height_m", Round(c.shape.height_m, 1e-3)},
+                                           {"width_m", Round(c.shape.width_m, 1e-3)}, {"depth_m", Round(c.shape.depth_m, 1e-3)},
+                                           {"axis_tilt_rad", Round(c.shape.axis_tilt_rad, 1e-3)},
+                                           {"lambda", {c.shape.eigenvalues(0), c.shape.eigenvalues(1), c.shape.eigenvalues(2)}},
+                                           {"leg_band_width_m", Round(c.shape.leg_band_width_m, 1e-3)},
+                                           {"torso_band_width_m", Round(c.shape.torso_band_width_m, 1e-3)}}));
+    out.Add("clusters.geojson", io::GeoJsonCollection(frame, std::move(features), {{"kind", "cluster_trace"}}).dump(1) + "\n");
+  }
+  out.Commit();
+
+  std::printf("map %s -> %s/\n", o.log_file.c_str(), o.out_dir.c_str());
+  std::printf("  trajectory %.1f m over %.1f s, pose error vs ground truth %.2f m RMS (max %.2f)\n",
+              r.poses.track.LengthM(), r.log_duration_s, r.pose_rmse_m, r.pose_max_error_m);
+  std::printf("  %d windows, %d clusters, %zu candidates (edge-rejected %d, duplicates %d)\n", s.windows, s.clusters,
+              r.candidates.size(), s.edge_rejected, s.duplicates);
+  std::printf("  landmarks: v1 %zu, v2 %zu (refinement: %s)\n", r.v1.size(), r.v2.size(), r.refinement.c_str());
+  std::printf("  %.1f s wall, %.1fx real time\n", wall_s, r.log_duration_s / std::max(wall_s, 1e-9));
+  io::Json last = {{"landmarks_v1", r.v1.size()}, {"landmarks_v2", r.v2.size()}, {"wall_s", Round(wall_s, 1e-3)},
+                   {"speed_vs_real_time", Round(r.log_duration_s / std::max(wall_s, 1e-9), 1e-2)}, {"stage_s", stages}};
+  std::printf("%s\n", last.dump().c_str());
+}
+
+struct EvalOptions {
+  std::string map_dir;
+  std::string truth_dir;
+  std::string version = "v2";
+  double match_radius_m = 0.5;
+};
+
+void RunEval(const EvalOptions& o) {
+  const std::filesystem::path dir(o.map_dir);
+  if (!std::filesystem::is_directory(dir)) throw InputError(o.map_dir + ": not a folder (give the output of `sws map build`)");
+  const std::filesystem::path file = dir / (o.version == "v1" ? "landmarks_v1.geojson" : "landmarks.geojson");
+  const mapping::LandmarkMapFile map = mapping::ReadLandmarkMapGeoJson(file);
+  const mapping::GroundTruth truth = mapping::ReadGroundTruth(o.truth_dir);
+  const mapping::LandmarkScore score = mapping::ScoreLandmarks(map.landmarks, truth, o.match_radius_m);
+  io::Json j = mapping::ToJson(score);
+  j["map"] = o.version;
+  j["route_matches_truth"] = false;  // set by the route comparison once route.geojson is written
+
+  std::printf("map %s (%s, %zu landmarks) against %s (%d poles)\n", o.map_dir.c_str(), o.version.c_str(),
+              map.landmarks.size(), o.truth_dir.c_str(), score.truth_count);
+  std::printf("  matched %d: recall %.3f, precision %.3f, %d false positives\n", score.matched, score.recall,
+              score.precision, score.false_positives);
+  std::printf("  error: mean %.3f m, median %.3f m, max %.3f m\n", score.mean_error_m, score.median_error_m,
+              score.max_error_m);
+  std::printf("  paper (Sect. 6.1): 186 of 187 found, 32 false positives removed by hand, mean error 0.66 m (max 1.15)\n");
+  std::printf("%s\n", j.dump().c_str());
+}
+
+}  // namespace
+
+void AddMapCommand(CLI::App& app) {
+  CLI::App* map = app.add_subcommand("map", "Build a landmark map and route network from a trike log, and score it");
+  map->require_subcommand(1);
+
+  auto build = std::make_shared<BuildOptions>();
+  CLI::App* b = map->add_subcommand(
+      "build", "Trike log -> MAPDIR/landmarks_v1.geojson, landmarks.geojson (v2), route.geojson, map.json");
+  b->add_option("log", build->log_file, "Trike log (.swslog) from `sws sim record --robot trike` or an import")->required();
+  b->add_option("--out", build->out_dir, "Output folder (created if missing; written only when complete)")->required();
+  b->add_option("--anchors", build->anchors_file, "Anchors YAML (satellite-tagged landmarks), e.g. WORLDDIR/anchors.yaml");
+  b->add_option("--annotations", build->annotations_file, "Route annotations YAML (stop conditions, speed limits)");
+  b->add_option("--config", build->config_file, "Mapping parameters YAML (MapBuildConfig; defaults otherwise)");
+  b->add_flag("--trace", build->trace, "Also write clusters.geojson: every cluster of every window with its gate verdict");
+  b->callback([build] { RunBuild(*build); });
+
+  auto eval = std::make_shared<EvalOptions>();
+  CLI::App* e = map->add_subcommand("eval", "Score MAPDIR against a world's ground truth; last line is JSON");
+  e->add_option("map_dir", eval->map_dir, "Output folder of `sws map build`")->required();
+  e->add_option("--truth", eval->truth_dir, "Output folder of `sws world generate` (landmarks.geojson)")->required();
+  e->add_option("--map", eval->version, "Which map to score")->check(CLI::IsMember({"v1", "v2"}))->default_val("v2");
+  e->add_option("--match-radius", eval->match_radius_m, "A landmark matches a pole within this distance (m)")
+      ->check(CLI::Range(0.01, 10.0))
+      ->default_val(0.5);
+  e->callback([eval] { RunEval(*eval); });
+}
+
+}  // namespace sws::app

@@ -1,0 +1,220 @@
+// Quality benchmark of the EKF SLAM (stack/mapping/ekf_slam.h) on the ACFR Car Park set
+// (../shared/datasets/acfr_car_park/SOURCE.md): no prior map, poles from the geometric scan pole
+// detector (ScanPoleDetectorConfig::CarPark(), no intensity), the Ute's bicycle odometry. The map
+// frame is the GPS frame: the laser (where the antenna sits) starts at the first GPS fix, and the
+// heading is the first 2 m of GPS motion corrected by the dead-reckoned motion of the laser over
+// the same interval (which holds the slip angle at the laser). The map is scored against the 15
+// surveyed poles without alignment and after a best-fit rigid alignment.
+//
+//   build/bin/car_park_slam_benchmark [--data DIR]
+//
+// Prints a summary and, last, one JSON line; exits 0 with a skip message when the data is absent.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "stack/common/config.h"
+#include "stack/common/error.h"
+#include "stack/common/rigid_transform.h"
+#include "stack/io/import/acfr_car_park.h"
+#include "stack/localization/bicycle_model.h"
+#include "stack/mapping/ekf_slam.h"
+#include "stack/perception/scan_pole_detector.h"
+
+namespace {
+
+using sws::Rigid2d;
+using sws::Time;
+
+double Rms(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x * x;
+  return v.empty() ? NAN : std::sqrt(s / v.size());
+}
+
+// Least-squares rigid transform a_from_b minimising sum |a - T b|^2.
+Rigid2d FitRigid(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+  Eigen::Vector2d ac = Eigen::Vector2d::Zero(), bc = Eigen::Vector2d::Zero();
+  for (size_t i = 0; i < a.size(); ++i) {
+    ac += a[i];
+    bc += b[i];
+  }
+  ac /= a.size();
+  bc /= b.size();
+  double cross = 0, dot = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const Eigen::Vector2d p = b[i] - bc, q = a[i] - ac;
+    cross += p.x() * q.y() - p.y() * q.x();
+    dot += p.dot(q);
+  }
+  const double theta = std::atan2(cross, dot);
+  return Rigid2d(ac - Eigen::Rotation2Dd(theta) * bc, theta);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("EKF SLAM on the ACFR Car Park: map error against the 15 surveyed poles");
+  std::string data_dir = std::string(SWS_SOURCE_DIR) + "/../shared/datasets/acfr_car_park";
+  std::string config_file;
+  double match_radius_m = 1.0;
+  app.add_option("--data", data_dir, "dataset folder (SOURCE.md, text/)");
+  app.add_option("--config", config_file, "EkfSlamConfig YAML overriding the benchmark's settings");
+  app.add_option("--match-radius", match_radius_m, "a surveyed pole's map landmark is the nearest within this (m)");
+  CLI11_PARSE(app, argc, argv);
+  if (!std::filesystem::is_directory(data_dir)) {
+    std::printf("car_park_slam_benchmark: skipped: no Car Park data at %s\n", data_dir.c_str());
+    return 0;
+  }
+  try {
+    namespace import = sws::io::import;
+    const import::CarParkData data = import::ReadCarPark(data_dir);
+    const import::UteGeometry ute;
+    sws::localization::BicycleModelConfig bicycle_config;
+    bicycle_config.wheelbase_m = ute.wheelbase_m;
+    bicycle_config.encoder_offset_m = ute.encoder_offset_m;
+    const sws::localization::BicycleModel bicycle(bicycle_config);  // the reference EKF's 0.7 m/s, 7 deg
+    const Rigid2d base_from_laser(ute.laser_a_m, ute.laser_b_m, 0.0);
+    const sws::perception::ScanPoleDetector detector(sws::perception::ScanPoleDetectorConfig::CarPark());
+
+    sws::mapping::EkfSlamConfig config;
+    config.add_unmatched = true;
+    config.sigma_range_m = 0.05;  // the reference EKF has 0.10; a thin pole at cm resolution is better (measured: 0.15 vs 0.34 m)
+    config.sigma_bearing_rad = 0.0175;  // 1 deg
+    config.sigma_signature_m = 0.03;
+    config.max_range_m = 30.0;
+    config.candidate_min_sightings = 3;
+    config.candidate_match_radius_m = 0.5;
+    if (!config_file.empty()) {
+      sws::ConfigReader reader = sws::ConfigReader::Open(config_file);
+      reader.ReadInto(config);
+    }
+
+    const auto& odometry = data.odometry;
+    // Dead reckoning of the laser point from `from` to `to` in the body frame at `from`.
+    const auto laser_motion = [&](Time from, Time to) {
+      Rigid2d pose;
+      for (size_t k = 0; k < odometry.size(); ++k) {
+        const Time a = std::max(odometry[k].stamp, from);
+        const Time b = std::min(k + 1 < odometry.size() ? odometry[k + 1].stamp : to, to);
+        if (b <= a) continue;
+        pose = pose * bicycle.Increment(odometry[k].speed_mps, odometry[k].steering_rad, b - a).previous_from_current;
+      }
+      return (pose * base_from_laser).translation() - base_from_laser.translation();
+    };
+    // Start: the laser at the first fix; heading from the first 2 m of GPS motion.
+    const import::LocalFix& start = data.gps.front();
+    size_t j = 1;
+    while (j < data.gps.size() && (data.gps[j].east_north_m - start.east_north_m).norm() < 2.0) ++j;
+    SWS_CHECK(j < data.gps.size(), "the GPS never moves 2 m");
+    const Eigen::Vector2d gps_motion = data.gps[j].east_north_m - start.east_north_m;
+    const Eigen::Vector2d body_motion = laser_motion(start.stamp, data.gps[j].stamp);
+    const double heading = std::atan2(gps_motion.y(), gps_motion.x()) - std::atan2(body_motion.y(), body_motion.x());
+    const Rigid2d map_from_base_start =
+        Rigid2d(start.east_north_m, heading) * Rigid2d(-base_from_laser.translation(), 0.0);
+    const double sigma_heading = 0.02;  // 2 m chord against 2-3 cm GPS noise and odometry error
+
+    const auto run_start = std::chrono::steady_clock::now();
+    sws::mapping::EkfSlam ekf(map_from_base_start,
+                              Eigen::Vector3d(0.03 * 0.03, 0.03 * 0.03, sigma_heading * sigma_heading).asDiagonal(),
+                              config);
+    size_t k = 0;
+    while (k + 1 < odometry.size() && odometry[k + 1].stamp <= start.stamp) ++k;
+    Time now = start.stamp;
+    std::vector<std::pair<Time, Rigid2d>> track;
+    const auto advance = [&](Time to) {
+      while (now < to && k < odometry.size()) {
+        const Time next = k + 1 < odometry.size() ? odometry[k + 1].stamp : to;
+        const Time end = std::min(next, to);
+        if (end > now) {
+          const auto inc = bicycle.Increment(odometry[k].speed_mps, odometry[k].steering_rad, end - now);
+          ekf.Predict(inc.previous_from_current, inc.covariance);
+          track.push_back({end, ekf.Pose()});
+        }
+        now = end;
+        if (end == next) ++k;
+      }
+    };
+    sws::mapping::EkfSlamUpdateStats total;
+    int detections = 0;
+    std::vector<sws::mapping::Observation> observations;
+    for (const sws::msgs::LaserScan& scan : data.scans) {
+      if (scan.stamp < start.stamp) continue;
+      advance(scan.stamp);
+      observations.clear();
+      for (const sws::msgs::PoleDetection& d : detector.Detect(scan).detections) {
+        const bool known = d.radius_m >= 0;
+        // An unknown radius: a weightless signature (sigma 10 m) at the poles' 3 cm.
+        observations.push_back({d.range_m, d.bearing_rad, known ? d.radius_m : 0.03, 0.0, 0.0, known ? 0.0 : 10.0});
+      }
+      detections += static_cast<int>(observations.size());
+      const auto s = ekf.Update(observations, base_from_laser);
+      total.updated += s.updated;
+      total.discarded += s.discarded;
+      total.candidate += s.candidate;
+      track.push_back({scan.stamp, ekf.Pose()});
+    }
+    const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
+
+    // Score: each surveyed pole against its nearest map landmark within the match radius.
+    const sws::mapping::LandmarkMap map = ekf.Landmarks();
+    std::vector<Eigen::Vector2d> truth, estimate;
+    std::vector<bool> used(map.size(), false);
+    for (const import::SurveyedPole& pole : data.poles) {
+      int best = -1;
+      for (int i = 0; i < static_cast<int>(map.size()); ++i) {
+        const double d = (map[i].position_m - pole.east_north_m).norm();
+        if (d <= match_radius_m && (best < 0 || d < (map[best].position_m - pole.east_north_m).norm())) best = i;
+      }
+      if (best < 0) continue;
+      used[best] = true;
+      truth.push_back(pole.east_north_m);
+      estimate.push_back(map[best].position_m);
+    }
+    std::vector<double> raw, aligned;
+    const Rigid2d truth_from_map = truth.size() >= 2 ? FitRigid(truth, estimate) : Rigid2d();
+    for (size_t i = 0; i < truth.size(); ++i) {
+      raw.push_back((estimate[i] - truth[i]).norm());
+      aligned.push_back((truth_from_map * estimate[i] - truth[i]).norm());
+    }
+    const int others = static_cast<int>(std::count(used.begin(), used.end(), false));
+    // Trajectory of the laser (the antenna) against the RTK-grade GPS, no alignment.
+    std::vector<double> trajectory;
+    for (const import::LocalFix& fix : data.gps) {
+      auto it = std::lower_bound(track.begin(), track.end(), fix.stamp,
+                                 [](const auto& s, Time t) { return s.first < t; });
+      if (it == track.end() || it == track.begin()) continue;
+      trajectory.push_back((it->second * base_from_laser.translation() - fix.east_north_m).norm());
+    }
+
+    std::printf("Car Park EKF SLAM (no prior map, geometric pole detector, no intensity): %zu scans, %d detections\n",
+                data.scans.size(), detections);
+    std::printf("  map: %zu landmarks; %zu of %zu surveyed poles mapped within %.1f m; %d other landmarks\n",
+                map.size(), truth.size(), data.poles.size(), match_radius_m, others);
+    std::printf("  pole RMSE without alignment %.3f m; after a best-fit rigid alignment %.3f m\n", Rms(raw), Rms(aligned));
+    std::printf("  laser trajectory vs GPS, no alignment: RMSE %.3f m; run time %.3f s\n", Rms(trajectory), run_s);
+    nlohmann::ordered_json out;
+    out["benchmark"] = "car_park_ekf_slam";
+    out["landmarks"] = map.size();
+    out["surveyed_poles_mapped"] = truth.size();
+    out["other_landmarks"] = others;
+    out["rmse_m"] = Rms(raw);
+    out["rmse_aligned_m"] = Rms(aligned);
+    out["trajectory_rmse_m"] = Rms(trajectory);
+    out["updates"] = total.updated;
+    out["discarded"] = total.discarded;
+    out["run_time_s"] = run_s;
+    out["config"] = sws::JsonArchive::ToJson(config);
+    std::printf("%s\n", out.dump().c_str());
+  } catch (const sws::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,93 @@
+// Landmark segmentation from the side-facing lidars (paper section 4.2.2): the vertical scans
+// are registered with the pose track into the map frame and aggregated in sliding windows of n
+// scans, each starting at the middle scan of the previous one. Per window: RANSAC ground removal,
+// Euclidean clustering at 10 cm, merging of clusters whose xy centroids lie within 20 cm, and the
+// pole gates. Two fixes for the paper's false positives: a cluster that touches the first or last
+// scans of its window is not accepted there (a facade corner seen only at the window's leading
+// edge looks like a pole; a real pole reappears inside the next window), and people-shaped
+// clusters are rejected by the gates. Duplicates from overlapping windows are removed.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "stack/io/swslog_reader.h"
+#include "stack/mapping/pose_track.h"
+#include "stack/mapping/trike_log.h"
+#include "stack/perception/euclidean_clustering.h"
+#include "stack/perception/ground_removal.h"
+#include "stack/perception/pole_gates.h"
+
+namespace sws::mapping {
+
+struct LandmarkSegmentationConfig {
+  int window_scans = 150;             // n: 2 s at 75 Hz, 1.5-3 m of sidewalk
+  double max_horizontal_range_m = 5.0;  // the sidewalk beside the trike, not across the street
+  // The ground plane is fitted to points within this horizontal distance of the lidar: the
+  // surface the trike rides on, not the street beyond the curb (which would leave the sidewalk
+  // and everything standing on it as one cluster).
+  double ground_fit_range_m = 1.2;
+  perception::GroundRemovalConfig ground;
+  perception::ClusteringConfig clustering;  // tolerance 0.10 m (paper)
+  double merge_radius_m = 0.20;       // xy centroid distance for merging (paper)
+  perception::PoleGateConfig gates;
+  bool reject_window_edges = true;
+  int edge_scans = 3;                 // a cluster with points in this many scans at either end is at the edge
+  double duplicate_radius_m = 0.35;   // candidates this close from one sensor are one landmark
+  bool voxel_clustering = true;       // false: PCL's EuclideanClusterExtraction (same clusters)
+
+  template <class A>
+  void Visit(A& a) {
+    a("window_scans", window_scans, {4, 100000});
+    a("max_horizontal_range_m", max_horizontal_range_m, {0.5, 100.0});
+    a("ground_fit_range_m", ground_fit_range_m, {0.1, 100.0});
+    a("ground", ground);
+    a("clustering", clustering);
+    a("merge_radius_m", merge_radius_m, {0.0, 5.0});
+    a("gates", gates);
+    a("reject_window_edges", reject_window_edges);
+    a("edge_scans", edge_scans, {0, 1000});
+    a("duplicate_radius_m", duplicate_radius_m, {0.0, 5.0});
+    a("voxel_clustering", voxel_clustering);
+  }
+};
+
+struct LandmarkCandidate {
+  Eigen::Vector3d centroid_m = Eigen::Vector3d::Zero();  // map frame
+  double signature_m = 0.0;
+  perception::ClusterShape shape;
+  PoseSample pose;             // the trike when the cluster was scanned (its middle point's time)
+  Eigen::Vector2d sensor_xy = Eigen::Vector2d::Zero();  // where the lidar was then (map frame)
+  std::string sensor;
+  int window = 0;
+};
+
+// Every cluster of every window with its verdict, for `sws map build --trace` (clusters.geojson).
+struct ClusterTrace {
+  Eigen::Vector3d centroid_m;
+  std::string sensor;
+  int window = 0;
+  std::string verdict;  // a GateVerdictName, or "window_edge"
+  perception::ClusterShape shape;
+};
+
+struct SegmentationStats {
+  int scans = 0;
+  int windows = 0;
+  int64_t points = 0;           // registered points within range
+  int clusters = 0;             // after merging
+  std::map<std::string, int> verdicts;  // gate verdicts of clusters not at a window edge
+  int edge_rejected = 0;        // pole-like clusters touching a window edge
+  int duplicates = 0;           // candidates dropped as seen in an overlapping window
+  double register_s = 0, ground_s = 0, cluster_s = 0, gates_s = 0;  // wall time per stage
+  std::vector<ClusterTrace>* trace = nullptr;  // when set, every cluster is recorded
+  void Add(const SegmentationStats& o);
+};
+
+// Candidates from one side lidar stream, in time order.
+std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const std::string& stream,
+                                                const PoseTrack& track, const TrikeGeometry& geometry,
+                                                const LandmarkSegmentationConfig& config, SegmentationStats& stats);
+
+}  // namespace sws::mapping

@@ -1,0 +1,56 @@
+// The whole server-side pipeline of paper section 4 on one trike log: pose estimation (4.2.1),
+// landmark segmentation on both side lidars (4.2.2), landmark map v1 (4.2.3), refinement (4.3)
+// and the route network (4.4), with the wall time of each stage.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+
+#include "stack/io/swslog_reader.h"
+#include "stack/mapping/landmark_map_v1.h"
+#include "stack/mapping/landmark_segmentation.h"
+#include "stack/mapping/trike_pose_estimation.h"
+
+namespace sws::mapping {
+
+struct MapBuildConfig {
+  // "ekf": the trike pose EKF (Eq. 1-8). "ground_truth": the log's ground_truth stream, a
+  // diagnostic that isolates segmentation from pose errors (simulated logs only).
+  std::string pose_source = "ekf";
+  TrikePoseEstimationConfig poses;
+  LandmarkSegmentationConfig segmentation;
+  LandmarkMapV1Config v1;
+
+  template <class A>
+  void Visit(A& a) {
+    a("pose_source", pose_source, OneOf{{"ekf", "ground_truth"}});
+    a("poses", poses);
+    a("segmentation", segmentation);
+    a("v1", v1);
+  }
+};
+
+struct MapBuildResult {
+  TrikeGeometry geometry;
+  TrikePoseEstimate poses;
+  std::vector<LandmarkCandidate> candidates;
+  SegmentationStats segmentation;
+  LandmarkMap v1;
+  LandmarkMap v2;
+  std::string refinement = "none";
+  std::map<std::string, double> stage_s;  // wall time per stage
+  double log_duration_s = 0.0;
+  // Against the log's ground_truth stream when it has one (simulated logs): xy error of the
+  // pose track, RMS and max (m); negative when there is no ground truth.
+  double pose_rmse_m = -1.0, pose_max_error_m = -1.0;
+};
+
+// progress(stage, fraction 0..1) is called now and then.
+using MapBuildProgress = std::function<void(const std::string& stage, double fraction)>;
+
+// trace: when set, receives every cluster of every window with its verdict.
+MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, const MapBuildProgress& progress = {},
+                        std::vector<ClusterTrace>* trace = nullptr);
+
+}  // namespace sws::mapping

@@ -1,0 +1,51 @@
+// Pose estimation of the Mapping Trike over a whole log (paper section 4.2.1): the encoders drive
+// the TrikePoseEkf prediction (Eq. 1-4), the IMU's attitude (yaw, pitch) and the GPS fixes with the
+// receiver's covariance correct it (Eq. 5-8). The result is the pose track every later stage uses.
+#pragma once
+
+#include "stack/common/config.h"
+#include "stack/io/swslog_reader.h"
+#include "stack/mapping/pose_track.h"
+#include "stack/mapping/trike_log.h"
+#include "stack/mapping/trike_pose_ekf.h"
+
+namespace sws::mapping {
+
+struct TrikePoseEstimationConfig {
+  TrikePoseEkfConfig ekf;
+  double initial_position_sigma_m = 3.0;
+  double initial_heading_sigma_rad = 0.05;
+  double gps_sigma_scale = 1.0;  // multiplies the receiver's reported sigma (it may be optimistic)
+  // Attitude updates (Eq. 7-8) at most this often: the device's attitude errors are slow drifts,
+  // not white noise, so 100 independent updates a second would make the filter overconfident.
+  double attitude_rate_hz = 100.0;
+  bool use_imu_yaw = true;       // false: yaw from the encoders (and GPS), pitch from the IMU
+
+  template <class A>
+  void Visit(A& a) {
+    a("ekf", ekf);
+    a("initial_position_sigma_m", initial_position_sigma_m, {0.01, 100.0});
+    a("initial_heading_sigma_rad", initial_heading_sigma_rad, {0.001, 3.2});
+    a("gps_sigma_scale", gps_sigma_scale, {0.1, 1000.0});
+    a("attitude_rate_hz", attitude_rate_hz, {0.0, 1000.0});
+    a("use_imu_yaw", use_imu_yaw);
+  }
+};
+
+struct TrikePoseEstimate {
+  PoseTrack track;
+  int gps_updates = 0;
+  int attitude_updates = 0;
+  int predictions = 0;
+};
+
+// Throws InputError naming the log when it has no valid GPS fix or no encoder data.
+TrikePoseEstimate EstimateTrikePoses(const io::LogReader& log, const TrikeGeometry& geometry,
+                                     const TrikePoseEstimationConfig& config = {}, const TrikeStreams& streams = {});
+
+// Yaw and pitch (beta > 0 nose up) of the body x axis under `map_from_body`.
+Eigen::Vector2d YawPitch(const Eigen::Quaterniond& map_from_body);
+// Roll about the body x axis (REP-103: positive rolls the left side up), Z-Y-X convention.
+double Roll(const Eigen::Quaterniond& map_from_body);
+
+}  // namespace sws::mapping
