@@ -1,6 +1,8 @@
 // Pole detection quality on the real ACFR Car Park set (../shared/datasets/acfr_car_park):
-// the 2D scan pole detector (stack/perception/scan_pole_detector.h; the paper's defaults and the
-// CarPark preset) and a plain range-jump baseline, in one run, against two references:
+// the 2D scan pole detector (stack/perception/scan_pole_detector.h; the paper's defaults, the
+// CarPark presets per scan, and the same confirmed over consecutive scans by ScanPoleConfirmer
+// with poses from the odometry alone) and a plain range-jump baseline, in one run, against two
+// references:
 //
 // - the reflective-tape flags (SOURCE.md's rule: runs of beams with intensity > 0 and
 //   1 m < range < 30 m, a run may skip one beam; the run's mean range and mean beam angle; 906
@@ -14,6 +16,7 @@
 //   median_pole_error_m = median distance of the flag-matched detections to their nearest pole.
 //
 // Detectors see no intensities. Prints a table, then one JSON line per detector (the last lines).
+// --sweep prints a grid around the CarPark presets instead (docs/datasets.md).
 // Run: build/bin/car_park_benchmark [--data DIR] [--match-m 0.3] [--sweep]
 // Exits 0 with a SKIP message when the dataset is absent.
 #include <fmt/format.h>
@@ -23,6 +26,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -159,6 +163,34 @@ std::vector<Rigid2d> LaserPoses(const CarParkData& d) {
   return poses;
 }
 
+// The laser's pose at each scan from the odometry alone (for ScanPoleConfirmer; the GPS is kept
+// for scoring): the rear-axle centre integrated with the bicycle model, then the laser offset.
+std::vector<Rigid2d> OdometryLaserPoses(const CarParkData& d) {
+  const localization::BicycleModel model;
+  const Rigid2d axle_from_laser(Eigen::Vector2d(3.78, 0.50), 0.0);
+  std::vector<Rigid2d> poses;
+  Rigid2d odom_from_axle;
+  size_t k = 0;  // next odometry sample
+  Time t = d.odometry.empty() ? Time() : d.odometry.front().stamp;
+  for (const msgs::LaserScan& s : d.scans) {
+    while (k < d.odometry.size() && d.odometry[k].stamp <= s.stamp) {  // hold each sample until the next one
+      if (k > 0) {
+        const auto& p = d.odometry[k - 1];
+        odom_from_axle = odom_from_axle * model.Increment(p.speed_mps, p.steering_rad, d.odometry[k].stamp - t).previous_from_current;
+      }
+      t = d.odometry[k].stamp;
+      ++k;
+    }
+    Rigid2d at_scan = odom_from_axle;
+    if (k > 0 && s.stamp > t) {
+      const auto& p = d.odometry[k - 1];
+      at_scan = at_scan * model.Increment(p.speed_mps, p.steering_rad, s.stamp - t).previous_from_current;
+    }
+    poses.push_back(at_scan * axle_from_laser);
+  }
+  return poses;
+}
+
 double Median(std::vector<double> v) {
   if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());
@@ -196,11 +228,15 @@ struct Bench {
   }
 
   Score Run(const std::string& name, const std::function<Points(const msgs::LaserScan&)>& detect) const {
+    return RunSequence(name, [&](size_t, const msgs::LaserScan& s) { return detect(s); });
+  }
+  // For detectors with state across scans: called once per scan, in order, with its index.
+  Score RunSequence(const std::string& name, const std::function<Points(size_t, const msgs::LaserScan&)>& detect) const {
     Score s;
     s.name = name;
     std::vector<double> matched_errors, on_pole_errors;
     for (size_t k = 0; k < data.scans.size(); ++k) {
-      const Points found = detect(data.scans[k]);
+      const Points found = detect(k, data.scans[k]);
       const Points& ref = reference[k];
       s.detections += static_cast<int64_t>(found.size());
       s.references += static_cast<int64_t>(ref.size());
@@ -247,7 +283,7 @@ Points ToPoints(const msgs::PoleDetections& d) {
 }
 
 void PrintRow(const Score& s) {
-  std::printf("%-26s %6lld %6lld %7.3f %9.3f %9.3f %10.3f %10.3f\n", s.name.c_str(), static_cast<long long>(s.detections),
+  std::printf("%-40s %6lld %6lld %7.3f %9.3f %9.3f %10.3f %10.3f\n", s.name.c_str(), static_cast<long long>(s.detections),
               static_cast<long long>(s.matched), s.recall, s.precision_flags, s.precision_poles, s.median_pole_error_m,
               s.median_on_pole_error_m);
 }
@@ -293,31 +329,50 @@ int Main(int argc, char** argv) {
               data.scans.size(), static_cast<long long>(ref_count), static_cast<long long>(ref_scans), data.poles.size(),
               Median(ref_errors), match_m);
 
+  const std::vector<Rigid2d> odometry = OdometryLaserPoses(data);
+  using perception::ScanPoleConfirmer;
+  using perception::ScanPoleConfirmerConfig;
+  using perception::ScanPoleDetector;
+  using perception::ScanPoleDetectorConfig;
+  auto single = [&](const std::string& name, const ScanPoleDetectorConfig& c) {
+    const ScanPoleDetector det(c);
+    return bench.Run(name, [&](const msgs::LaserScan& s) { return ToPoints(det.Detect(s)); });
+  };
+  auto confirmed = [&](const std::string& name, const ScanPoleConfirmerConfig& c) {
+    ScanPoleConfirmer confirmer(c);
+    return bench.RunSequence(name, [&](size_t k, const msgs::LaserScan& s) { return ToPoints(confirmer.Update(s, odometry[k])); });
+  };
   std::vector<Score> scores;
   if (sweep) {
-    for (double jump : {0.2, 0.3, 0.5, 0.8, 1.0, 1.5}) {
-      for (double width : {0.1, 0.15, 0.2, 0.3}) {
-        PrintRow(bench.Run(fmt::format("range_jump_{}_{}", jump, width),
+    // One grid around the CarPark presets; each row changes the named parameters.
+    std::printf("%-40s %6s %6s %7s %9s %9s %10s %10s\n", "variant", "found", "match", "recall", "prec_flag", "prec_pole",
+                "err_match", "err_pole");
+    for (double jump : {0.2, 0.3, 0.5}) {
+      for (double width : {0.2, 0.3}) {
+        PrintRow(bench.Run(fmt::format("range_jump_j{}_w{}", jump, width),
                            [&](const msgs::LaserScan& s) { return RangeJump(s, jump, width); }));
       }
     }
-    for (double gap : {0.15, 0.2}) {
-      for (int min_points : {1, 2}) {
-        for (int near_points : {2, 3, 4}) {
-          for (double near_range : {4.0, 6.0, 8.0, 10.0, 12.0}) {
-            for (double jump : {0.1, 0.3}) {
-              perception::ScanPoleDetectorConfig c = perception::ScanPoleDetectorConfig::CarPark();
-              c.max_neighbour_distance_m = gap;
-              c.min_points = min_points;
-              c.near_min_points = near_points;
-              c.near_range_m = near_range;
-              c.edge_jump_m = jump;
-              c.max_extent_m = 0.25;
-              c.max_points = 8;
-              c.line_min_points = 0;
-              const perception::ScanPoleDetector det(c);
-              PrintRow(bench.Run(fmt::format("cp_g{}_n{}_nn{}_nr{}_j{}", gap, min_points, near_points, near_range, jump),
-                                 [&](const msgs::LaserScan& s) { return ToPoints(det.Detect(s)); }));
+    for (double step : {0.2, 0.3}) {
+      for (double max_range : {16.0, 30.0}) {  // 30 m: the reference code's window
+        for (double footprint_deg : {0.8, 1.0, 1.2}) {
+          for (double slack : {-0.5, 0.0, 0.5, 1.0, 1.5, 2.0}) {
+            ScanPoleDetectorConfig c = ScanPoleDetectorConfig::CarPark();
+            c.max_range_step_m = step;
+            c.edge_jump_m = step;
+            c.max_range_m = max_range;
+            c.beam_footprint_rad = footprint_deg * std::numbers::pi / 180;
+            c.expected_points_slack = slack;
+            const std::string name = fmt::format("j{}_r{}_f{}_s{}", step, max_range, footprint_deg, slack);
+            PrintRow(single(name, c));
+            for (int history : {3, 5, 10}) {
+              for (double weak_slack : {slack + 1.0, slack + 1.5, slack + 2.0, 100.0}) {
+                ScanPoleConfirmerConfig cc;
+                cc.detector = c;
+                cc.history_scans = history;
+                cc.weak_points_slack = weak_slack;
+                PrintRow(confirmed(name + fmt::format("_confirm{}_w{}", history, weak_slack), cc));
+              }
             }
           }
         }
@@ -326,14 +381,13 @@ int Main(int argc, char** argv) {
     return 0;
   }
   scores.push_back(bench.Run("range_jump_loose", [](const msgs::LaserScan& s) { return RangeJump(s, 0.3, 0.3); }));
-  const perception::ScanPoleDetector paper;
-  scores.push_back(bench.Run("scan_pole_paper_defaults", [&](const msgs::LaserScan& s) { return ToPoints(paper.Detect(s)); }));
-  const perception::ScanPoleDetector car_park(perception::ScanPoleDetectorConfig::CarPark());
-  scores.push_back(bench.Run("scan_pole_car_park", [&](const msgs::LaserScan& s) { return ToPoints(car_park.Detect(s)); }));
-  const perception::ScanPoleDetector strict(perception::ScanPoleDetectorConfig::CarParkStrict());
-  scores.push_back(bench.Run("scan_pole_car_park_strict", [&](const msgs::LaserScan& s) { return ToPoints(strict.Detect(s)); }));
+  scores.push_back(single("scan_pole_paper_defaults", {}));
+  scores.push_back(single("scan_pole_car_park", ScanPoleDetectorConfig::CarPark()));
+  scores.push_back(single("scan_pole_car_park_strict", ScanPoleDetectorConfig::CarParkStrict()));
+  scores.push_back(confirmed("scan_pole_car_park_confirmed", ScanPoleConfirmerConfig::CarPark()));
+  scores.push_back(confirmed("scan_pole_car_park_strict_confirmed", ScanPoleConfirmerConfig::CarParkStrict()));
 
-  std::printf("%-26s %6s %6s %7s %9s %9s %10s %10s\n", "detector", "found", "match", "recall", "prec_flag", "prec_pole",
+  std::printf("%-40s %6s %6s %7s %9s %9s %10s %10s\n", "detector", "found", "match", "recall", "prec_flag", "prec_pole",
               "err_match", "err_pole");
   for (const Score& s : scores) PrintRow(s);
   for (const Score& s : scores) std::printf("%s\n", s.Json().dump().c_str());

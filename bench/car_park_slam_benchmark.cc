@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "stack/common/config.h"
@@ -67,6 +68,8 @@ int main(int argc, char** argv) {
   app.add_option("--data", data_dir, "dataset folder (SOURCE.md, text/)");
   app.add_option("--config", config_file, "EkfSlamConfig YAML overriding the benchmark's settings");
   app.add_option("--match-radius", match_radius_m, "a surveyed pole's map landmark is the nearest within this (m)");
+  bool circle_fit = false;
+  app.add_option("--circle-fit", circle_fit, "centre of clusters of 5+ points from the detector's circle fit");
   CLI11_PARSE(app, argc, argv);
   if (!std::filesystem::is_directory(data_dir)) {
     std::printf("car_park_slam_benchmark: skipped: no Car Park data at %s\n", data_dir.c_str());
@@ -81,11 +84,20 @@ int main(int argc, char** argv) {
     bicycle_config.encoder_offset_m = ute.encoder_offset_m;
     const sws::localization::BicycleModel bicycle(bicycle_config);  // the reference EKF's 0.7 m/s, 7 deg
     const Rigid2d base_from_laser(ute.laser_a_m, ute.laser_b_m, 0.0);
-    const sws::perception::ScanPoleDetector detector(sws::perception::ScanPoleDetectorConfig::CarPark());
+    sws::perception::ScanPoleDetectorConfig detector_config = sws::perception::ScanPoleDetectorConfig::CarPark();
+    // A 6 cm pole covers two to eight beams at cm range resolution: a circle fit to a 3 cm arc
+    // of such points is ill-conditioned (its radius runs anywhere up to the 15 cm gate, its centre
+    // with it). Unless --circle-fit, every cluster takes the detector's thin-pole estimate instead:
+    // the mean of the points pushed back along the ray by the poles' 3 cm radius (range + radius).
+    if (!circle_fit) detector_config.min_circle_points = 1000;
+    const sws::perception::ScanPoleDetector detector(detector_config);
 
     sws::mapping::EkfSlamConfig config;
     config.add_unmatched = true;
-    config.sigma_range_m = 0.05;  // the reference EKF has 0.10; a thin pole at cm resolution is better (measured: 0.15 vs 0.34 m)
+    // The reference EKF has 0.10 m; the SICK's ranges are cm-resolution and the thin-pole centre
+    // is the points' mean plus the known radius, so 2 cm (measured: 0.11 m unaligned RMSE with
+    // 0.02, 0.15 with 0.05, 0.20 with 0.10; aligned 0.065 / 0.071 / 0.076).
+    config.sigma_range_m = 0.02;
     config.sigma_bearing_rad = 0.0175;  // 1 deg
     config.sigma_signature_m = 0.03;
     config.max_range_m = 30.0;
@@ -164,24 +176,38 @@ int main(int argc, char** argv) {
 
     // Score: each surveyed pole against its nearest map landmark within the match radius.
     const sws::mapping::LandmarkMap map = ekf.Landmarks();
-    std::vector<Eigen::Vector2d> truth, estimate;
-    std::vector<bool> used(map.size(), false);
-    for (const import::SurveyedPole& pole : data.poles) {
-      int best = -1;
+    // One-to-one: every (pole, landmark) pair within the match radius, nearest first; each pole
+    // and each landmark is taken once.
+    std::vector<std::tuple<double, int, int>> candidates;  // (distance, pole, landmark)
+    for (int p = 0; p < static_cast<int>(data.poles.size()); ++p) {
       for (int i = 0; i < static_cast<int>(map.size()); ++i) {
-        const double d = (map[i].position_m - pole.east_north_m).norm();
-        if (d <= match_radius_m && (best < 0 || d < (map[best].position_m - pole.east_north_m).norm())) best = i;
+        const double d = (map[i].position_m - data.poles[p].east_north_m).norm();
+        if (d <= match_radius_m) candidates.push_back({d, p, i});
       }
-      if (best < 0) continue;
-      used[best] = true;
-      truth.push_back(pole.east_north_m);
-      estimate.push_back(map[best].position_m);
+    }
+    std::sort(candidates.begin(), candidates.end());
+    std::vector<bool> used(map.size(), false), pole_done(data.poles.size(), false);
+    std::vector<std::pair<int, int>> matches;  // (pole, landmark)
+    for (const auto& [d, p, i] : candidates) {
+      if (pole_done[p] || used[i]) continue;
+      pole_done[p] = used[i] = true;
+      matches.push_back({p, i});
+    }
+    std::sort(matches.begin(), matches.end());
+    std::vector<Eigen::Vector2d> truth, estimate;
+    for (const auto& [p, i] : matches) {
+      truth.push_back(data.poles[p].east_north_m);
+      estimate.push_back(map[i].position_m);
     }
     std::vector<double> raw, aligned;
     const Rigid2d truth_from_map = truth.size() >= 2 ? FitRigid(truth, estimate) : Rigid2d();
     for (size_t i = 0; i < truth.size(); ++i) {
       raw.push_back((estimate[i] - truth[i]).norm());
       aligned.push_back((truth_from_map * estimate[i] - truth[i]).norm());
+    }
+    for (size_t i = 0; i < matches.size(); ++i) {
+      std::printf("  pole %2d: landmark %3d seen %3d times, error %.3f m, aligned %.3f m\n", data.poles[matches[i].first].id,
+                  map[matches[i].second].id, map[matches[i].second].observations, raw[i], aligned[i]);
     }
     const int others = static_cast<int>(std::count(used.begin(), used.end(), false));
     // Trajectory of the laser (the antenna) against the RTK-grade GPS, no alignment.
@@ -210,6 +236,9 @@ int main(int argc, char** argv) {
     out["updates"] = total.updated;
     out["discarded"] = total.discarded;
     out["run_time_s"] = run_s;
+    out["circle_fit"] = circle_fit;
+    out["matching"] = "one-to-one, nearest first, within match radius";
+    out["match_radius_m"] = match_radius_m;
     out["config"] = sws::JsonArchive::ToJson(config);
     std::printf("%s\n", out.dump().c_str());
   } catch (const sws::InputError& e) {

@@ -1,7 +1,9 @@
 // Quality and speed benchmark of the EKF SLAM (stack/mapping/ekf_slam.h) on the Sydney Victoria
 // Park set (../shared/datasets/victoria_park/SOURCE.md): no prior map, the ACFR tree detections
-// and the Ute's bicycle odometry; the trajectory is scored against the jump-filtered GPS after a
-// robust best-fit rigid alignment, beside dead reckoning on the same odometry.
+// and the Ute's bicycle odometry; the trajectory is scored against the GPS after a robust best-fit
+// rigid alignment, beside dead reckoning on the same odometry. Headline: the fixes that pass the
+// jump filter and lie outside the failing-receiver stretches (both GPS + odometry only); also
+// printed: jump filter only, and every fix.
 //
 //   build/bin/victoria_park_benchmark [--data DIR] [--out DIR]
 //
@@ -13,7 +15,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -146,180 +147,43 @@ std::vector<bool> JumpFilter(const std::vector<sws::io::import::LocalFix>& gps, 
   return keep;
 }
 
-// The dead-reckoned rear-axle position with what the long-window test needs to bend it: the
-// unwrapped heading theta, Theta = d(theta)/d(steering offset) accumulated over the run, and
-// A = sum perp(dp) Theta, C = sum perp(dp) theta, where perp(v) = (-v_y, v_x). With them the
-// first-order change of the motion from t0 to t under a steering offset delta or an encoder
-// scale error epsilon is, for any t0 (see ShapeSensitivity):
-//   delta:   (A(t) - A(t0)) - Theta(t0) perp(p(t) - p(t0))
-//   epsilon: (p(t) - p(t0)) + (C(t) - C(t0)) - theta(t0) perp(p(t) - p(t0))
-struct DrSample {
-  Time t;
-  Eigen::Vector2d p = Eigen::Vector2d::Zero();
-  double theta = 0.0, theta_per_steer = 0.0;
-  Eigen::Vector2d a = Eigen::Vector2d::Zero(), c = Eigen::Vector2d::Zero();
+// The failing-receiver filter. The jump filter sees a jump, not a receiver that has locked onto a
+// wrong (multipath) solution and drifts with it: SOURCE.md's 1020-1110 s stretch runs 6-10 m off
+// for 90 s, and its fixes agree with the odometry's shape over windows of 10 to 200 s (the dead
+// reckoning itself drifts by metres over the longer ones), so no window test on the odometry
+// separates them. What marks it is that the receiver keeps jumping: a failing receiver jumps
+// again and again. Rule: a big jump is a fix more than big_jump_m off the jump filter's local
+// odometry fit; jumps at most chain_gap_s apart form a chain; a chain holding at least
+// min_episodes episodes (jumps more than 3 s apart) is a failing stretch, dropped from its first to
+// its last jump plus margin_s either side. A lone jump is left to the jump filter. GPS and odometry
+// only, never the SLAM estimate.
+struct FailingReceiverConfig {
+  double big_jump_m = 2.0;   // twice the jump filter's threshold
+  double chain_gap_s = 40.0;
+  int min_episodes = 3;
+  double margin_s = 15.0;
 };
 
-Eigen::Vector2d Perp(const Eigen::Vector2d& v) { return {-v.y(), v.x()}; }
-
-DrSample DrAt(const std::vector<DrSample>& track, Time t) {
-  auto it = std::upper_bound(track.begin(), track.end(), t, [](Time a, const DrSample& s) { return a < s.t; });
-  if (it == track.begin()) return track.front();
-  if (it == track.end()) return track.back();
-  const DrSample& b = *it;
-  const DrSample& a = *(it - 1);
-  const double span = (b.t - a.t).seconds();
-  const double f = span > 0 ? (t - a.t).seconds() / span : 0.0;
-  DrSample out;
-  out.t = t;
-  out.p = a.p + f * (b.p - a.p);
-  out.theta = a.theta + f * (b.theta - a.theta);
-  out.theta_per_steer = a.theta_per_steer + f * (b.theta_per_steer - a.theta_per_steer);
-  out.a = a.a + f * (b.a - a.a);
-  out.c = a.c + f * (b.c - a.c);
-  return out;
-}
-
-// Dead-reckoned motion from s0 to s (in the dead-reckoning frame) and its derivatives with
-// respect to a steering offset and an encoder scale error.
-struct Shape {
-  Eigen::Vector2d q, d_steer, d_scale;
-};
-// The point is `point` in the body (rear-axle) frame, e.g. the antenna: its lever arm turns with
-// the heading, so a heading perturbation phi(t) adds phi(t) perp(R(theta(t)) point).
-Shape ShapeSensitivity(const DrSample& s0, const DrSample& s, const Eigen::Vector2d& point) {
-  const Eigen::Vector2d q = s.p - s0.p;
-  const Eigen::Vector2d lever = Eigen::Rotation2Dd(s.theta) * point;
-  const Eigen::Vector2d lever0 = Eigen::Rotation2Dd(s0.theta) * point;
-  return {q + lever - lever0,
-          (s.a - s0.a) - s0.theta_per_steer * Perp(q) + (s.theta_per_steer - s0.theta_per_steer) * Perp(lever),
-          q + (s.c - s0.c) - s0.theta * Perp(q) + (s.theta - s0.theta) * Perp(lever)};
-}
-
-// Fits g ~ R(alpha) (q + delta d_steer + epsilon d_scale) + t over the weighted points: the rigid
-// transform in closed form, then (when `bend`) Gauss-Newton over all five parameters.
-struct ShapeFit {
-  Rigid2d gps_from_dr;
-  double delta = 0.0, epsilon = 0.0;
-  Eigen::Vector2d Apply(const Shape& s) const { return gps_from_dr * (s.q + delta * s.d_steer + epsilon * s.d_scale); }
-};
-ShapeFit FitShape(const std::vector<Shape>& shapes, const std::vector<Eigen::Vector2d>& g, const std::vector<double>& w,
-                  bool bend, double fixed_delta = 0.0, double fixed_epsilon = 0.0) {
-  std::vector<Eigen::Vector2d> q(shapes.size());
-  for (size_t i = 0; i < shapes.size(); ++i) q[i] = shapes[i].q + fixed_delta * shapes[i].d_steer + fixed_epsilon * shapes[i].d_scale;
-  ShapeFit fit;
-  fit.gps_from_dr = FitRigid(q, g, w);
-  fit.delta = fixed_delta;
-  fit.epsilon = fixed_epsilon;
-  if (!bend) return fit;
-  Eigen::Matrix<double, 5, 1> x;
-  x << fit.gps_from_dr.translation(), fit.gps_from_dr.rotation(), 0.0, 0.0;
-  for (int iteration = 0; iteration < 4; ++iteration) {
-    Eigen::Matrix<double, 5, 5> jtj = Eigen::Matrix<double, 5, 5>::Zero();
-    Eigen::Matrix<double, 5, 1> jtr = Eigen::Matrix<double, 5, 1>::Zero();
-    const Eigen::Matrix2d r = Eigen::Rotation2Dd(x(2)).toRotationMatrix();
-    for (size_t i = 0; i < shapes.size(); ++i) {
-      if (w[i] <= 0) continue;
-      const Eigen::Vector2d body = shapes[i].q + x(3) * shapes[i].d_steer + x(4) * shapes[i].d_scale;
-      const Eigen::Vector2d res = g[i] - (r * body + x.head<2>());
-      Eigen::Matrix<double, 2, 5> j;
-      j.leftCols<2>().setIdentity();
-      j.col(2) = Perp(r * body);
-      j.col(3) = r * shapes[i].d_steer;
-      j.col(4) = r * shapes[i].d_scale;
-      jtj += w[i] * j.transpose() * j;
-      jtr += w[i] * j.transpose() * res;
-    }
-    jtj.diagonal() += Eigen::Matrix<double, 5, 1>(0, 0, 0, 1e-6, 1e-6);  // keeps a straight window solvable
-    x += jtj.ldlt().solve(jtr);
+std::vector<std::pair<double, double>> FailingReceiverSpans(const std::vector<sws::io::import::LocalFix>& gps,
+                                                            const std::vector<double>& jump_residuals,
+                                                            const FailingReceiverConfig& config) {
+  std::vector<double> jumps;  // times of the big jumps
+  for (size_t i = 0; i < gps.size(); ++i) {
+    if (jump_residuals[i] > config.big_jump_m) jumps.push_back(gps[i].stamp.seconds());
   }
-  fit.gps_from_dr = Rigid2d(x.head<2>(), x(2));
-  fit.delta = x(3);
-  fit.epsilon = x(4);
-  return fit;
-}
-
-struct ConsensusConfig {
-  double half_window_s = 100.0;  // the window: +-this about its centre
-  double stride_s = 5.0;         // window centres; each fix is judged by the window centred nearest it
-  double block_s = 10.0;         // hypotheses: the rigid fit of each block of this length in the window
-  int block_min_fixes = 15;
-  double threshold_m = 2.0;      // inlier distance to the consensus fit
-  bool bend = true;              // fit the steering offset and the encoder scale too
-  double fixed_delta = 0.0, fixed_epsilon = 0.0;  // when !bend: the calibration applied
-};
-
-// The long-window GPS consistency test: within each window, the dead-reckoned shape (bent by a
-// steering offset and an encoder scale, the odometry's two calibration unknowns) is fitted to the
-// fixes the jump filter kept by a deterministic MSAC: every block of block_s seconds gives a rigid
-// hypothesis, each hypothesis is refined three times on its inliers, the one with the most inliers
-// wins. A fix is kept when it lies within threshold_m of the winning fit of the window centred
-// nearest to it. A slowly drifting GPS bias that the local jump filter cannot see is then a
-// minority of the window that disagrees with the odometry's shape. Only GPS and odometry are used.
-std::vector<bool> ConsensusFilter(const std::vector<sws::io::import::LocalFix>& gps, const std::vector<bool>& local_keep,
-                                  const std::vector<DrSample>& dr, const Eigen::Vector2d& point,
-                                  const ConsensusConfig& config) {
-  std::vector<bool> keep(gps.size(), false);
-  if (gps.empty()) return keep;
-  std::vector<DrSample> at(gps.size());
-  for (size_t i = 0; i < gps.size(); ++i) at[i] = DrAt(dr, gps[i].stamp);
-  const double t_first = gps.front().stamp.seconds(), t_last = gps.back().stamp.seconds();
-  const int windows = static_cast<int>(std::floor((t_last - t_first) / config.stride_s)) + 1;
-  for (int wi = 0; wi < windows; ++wi) {
-    const double centre = t_first + wi * config.stride_s;
-    const DrSample s0 = DrAt(dr, Time::FromSeconds(centre));
-    std::vector<size_t> index;
-    std::vector<Shape> shapes;
-    std::vector<Eigen::Vector2d> g;
-    for (size_t i = 0; i < gps.size(); ++i) {
-      const double t = gps[i].stamp.seconds();
-      if (!local_keep[i] || std::abs(t - centre) > config.half_window_s) continue;
-      index.push_back(i);
-      shapes.push_back(ShapeSensitivity(s0, at[i], point));
-      g.push_back(gps[i].east_north_m);
+  std::vector<std::pair<double, double>> spans;
+  size_t a = 0;
+  while (a < jumps.size()) {
+    size_t b = a;
+    int episodes = 1;
+    while (b + 1 < jumps.size() && jumps[b + 1] - jumps[b] <= config.chain_gap_s) {
+      if (jumps[b + 1] - jumps[b] > 3.0) ++episodes;
+      ++b;
     }
-    const size_t n = index.size();
-    if (n < 2 * static_cast<size_t>(config.block_min_fixes)) continue;
-    int best_inliers = -1;
-    ShapeFit best;
-    size_t b = 0;
-    while (b < n) {
-      size_t e = b;
-      const double t_end = gps[index[b]].stamp.seconds() + config.block_s;
-      while (e < n && gps[index[e]].stamp.seconds() < t_end) ++e;
-      if (e - b >= static_cast<size_t>(config.block_min_fixes)) {
-        std::vector<double> w(n, 0.0);
-        std::fill(w.begin() + b, w.begin() + e, 1.0);
-        ShapeFit fit = FitShape(shapes, g, w, false, config.bend ? 0.0 : config.fixed_delta, config.bend ? 0.0 : config.fixed_epsilon);
-        int inliers = 0;
-        for (int pass = 0; pass < 3; ++pass) {
-          inliers = 0;
-          for (size_t j = 0; j < n; ++j) {
-            w[j] = (g[j] - fit.Apply(shapes[j])).norm() <= config.threshold_m ? 1.0 : 0.0;
-            inliers += w[j] > 0;
-          }
-          if (inliers < config.block_min_fixes) break;
-          fit = FitShape(shapes, g, w, config.bend, config.fixed_delta, config.fixed_epsilon);
-        }
-        inliers = 0;
-        for (size_t j = 0; j < n; ++j) inliers += (g[j] - fit.Apply(shapes[j])).norm() <= config.threshold_m;
-        if (inliers > best_inliers) {
-          best_inliers = inliers;
-          best = fit;
-        }
-      }
-      b = e;
-    }
-    if (best_inliers < 0) continue;
-    if (std::getenv("SWS_DEBUG_CONSENSUS")) std::fprintf(stderr, "win %.0f n %zu in %d delta %.6f eps %.5f\n", centre, n, best_inliers, best.delta, best.epsilon);
-    for (size_t j = 0; j < n; ++j) {
-      const double t = gps[index[j]].stamp.seconds();
-      const int nearest = static_cast<int>(std::lround((t - t_first) / config.stride_s));
-      if (nearest != wi) continue;
-      keep[index[j]] = (g[j] - best.Apply(shapes[j])).norm() <= config.threshold_m;
-    }
+    if (episodes >= config.min_episodes) spans.push_back({jumps[a] - config.margin_s, jumps[b] + config.margin_s});
+    a = b + 1;
   }
-  return keep;
+  return spans;
 }
 
 struct Score {
@@ -379,19 +243,11 @@ int main(int argc, char** argv) {
   app.add_option("--max-range", max_range_m, "ignore detections beyond this range (m)");
   app.add_option("--sigma-speed", sigma_speed_mps, "odometry: 1-sigma encoder speed noise per 40 Hz step (m/s)");
   app.add_option("--sigma-steering", sigma_steering_rad, "odometry: 1-sigma steering noise per 40 Hz step (rad)");
-  ConsensusConfig consensus;
-  app.add_option("--consensus-window", consensus.half_window_s, "GPS consistency: half window (s)");
-  app.add_option("--consensus-threshold", consensus.threshold_m, "GPS consistency: inlier distance (m)");
-  app.add_option("--consensus-bend", consensus.bend, "GPS consistency: fit steering offset and encoder scale");
-  app.add_option("--consensus-delta", consensus.fixed_delta, "");
-  app.add_option("--consensus-eps", consensus.fixed_epsilon, "");
-  bool jump_at_laser = true;
-  double jump2_window_s = 0, jump2_threshold_m = 1.5, quarantine_s = 0, big_jump_m = 2.0;
-  app.add_option("--quarantine", quarantine_s, "");
-  app.add_option("--big-jump", big_jump_m, "");
-  app.add_option("--jump2-window", jump2_window_s, "");
-  app.add_option("--jump2-threshold", jump2_threshold_m, "");
-  app.add_option("--jump-at-laser", jump_at_laser, "jump filter: test the laser point (else the rear axle)");
+  FailingReceiverConfig failing;
+  app.add_option("--big-jump", failing.big_jump_m, "GPS failing-receiver filter: a jump is a fix this far off the local fit (m)");
+  app.add_option("--chain-gap", failing.chain_gap_s, "GPS failing-receiver filter: jumps at most this far apart chain (s)");
+  app.add_option("--chain-min", failing.min_episodes, "GPS failing-receiver filter: episodes that make a chain a failure");
+  app.add_option("--margin", failing.margin_s, "GPS failing-receiver filter: also drop this long either side (s)");
   CLI11_PARSE(app, argc, argv);
 
   if (!std::filesystem::is_directory(data_dir)) {
@@ -441,9 +297,6 @@ int main(int argc, char** argv) {
     Time now = odometry.front().stamp;
     track.push_back({now, ekf.Pose()});
     dead_reckoning.push_back({now, dr_pose});
-    std::vector<DrSample> dr_samples;
-    dr_samples.reserve(odometry.size());
-    dr_samples.push_back({now});
     const auto advance = [&](Time to) {
       while (now < to && k < odometry.size()) {
         const Time next = k + 1 < odometry.size() ? odometry[k + 1].stamp : to;
@@ -454,16 +307,6 @@ int main(int argc, char** argv) {
           dr_pose = dr_pose * inc.previous_from_current;
           track.push_back({end, ekf.Pose()});
           dead_reckoning.push_back({end, dr_pose});
-          DrSample next_sample = dr_samples.back();
-          const Eigen::Vector2d dp = Eigen::Rotation2Dd(next_sample.theta) * inc.previous_from_current.translation();
-          next_sample.t = end;
-          next_sample.a += next_sample.theta_per_steer * Perp(dp);
-          next_sample.c += next_sample.theta * Perp(dp);
-          next_sample.p += dp;
-          next_sample.theta += inc.previous_from_current.rotation();
-          next_sample.theta_per_steer +=
-              bicycle.InputJacobian(odometry[k].speed_mps, odometry[k].steering_rad, (end - now).seconds())(2, 1);
-          dr_samples.push_back(next_sample);
         }
         now = end;
         if (end == next) ++k;
@@ -491,43 +334,21 @@ int main(int argc, char** argv) {
     // Scoring against GPS. The antenna's place on the Ute is not documented; the point scored is
     // the laser (the vehicle point of the ACFR reference filter).
     const Eigen::Vector2d scored_point = base_from_laser.translation();
-    const Eigen::Vector2d jump_point = jump_at_laser ? scored_point : Eigen::Vector2d::Zero();
     std::vector<double> jump_residuals;
-    const std::vector<bool> local_keep = JumpFilter(data.gps, dead_reckoning, jump_point, 5.0, 1.0, &jump_residuals);
-    const int kept_local = static_cast<int>(std::count(local_keep.begin(), local_keep.end(), true));
-    const auto filter_start = std::chrono::steady_clock::now();
-    std::vector<bool> keep = consensus.half_window_s > 0 ? ConsensusFilter(data.gps, local_keep, dr_samples, scored_point, consensus) : local_keep;
-    if (quarantine_s > 0) {
-      std::vector<double> jumps;
-      for (size_t i = 0; i < data.gps.size(); ++i) if (jump_residuals[i] > big_jump_m) jumps.push_back(data.gps[i].stamp.seconds());
-      size_t j = 0;
-      for (size_t i = 0; i < data.gps.size(); ++i) {
-        const double t = data.gps[i].stamp.seconds();
-        while (j < jumps.size() && jumps[j] < t - quarantine_s) ++j;
-        if (j < jumps.size() && jumps[j] <= t + quarantine_s) keep[i] = false;
-      }
-      std::printf("  %zu big jumps\n", jumps.size());
+    const std::vector<bool> jump_keep = JumpFilter(data.gps, dead_reckoning, scored_point, 5.0, 1.0, &jump_residuals);
+    const std::vector<std::pair<double, double>> failing_spans = FailingReceiverSpans(data.gps, jump_residuals, failing);
+    std::vector<bool> keep = jump_keep;
+    for (size_t i = 0; i < data.gps.size(); ++i) {
+      const double t = data.gps[i].stamp.seconds();
+      for (const auto& [from, to] : failing_spans) keep[i] = keep[i] && !(t >= from && t <= to);
     }
-    if (jump2_window_s > 0) {
-      const std::vector<bool> k2 = JumpFilter(data.gps, dead_reckoning, jump_point, jump2_window_s, jump2_threshold_m);
-      for (size_t i = 0; i < keep.size(); ++i) keep[i] = keep[i] && k2[i];
-    }
-    const double filter_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - filter_start).count();
+    const int kept_jump = static_cast<int>(std::count(jump_keep.begin(), jump_keep.end(), true));
     const int kept = static_cast<int>(std::count(keep.begin(), keep.end(), true));
-    {
-      int in_failure = 0, in_failure_kept = 0;
-      for (size_t i = 0; i < data.gps.size(); ++i) {
-        const double t = data.gps[i].stamp.seconds();
-        if (t >= kGpsFailureFromS && t <= kGpsFailureToS && local_keep[i]) {
-          ++in_failure;
-          in_failure_kept += keep[i];
-        }
-      }
-      std::printf("  consensus filter: %d of %d locally kept fixes kept (%.2f s); in %.0f-%.0f s: %d of %d\n", kept,
-                  kept_local, filter_s, kGpsFailureFromS, kGpsFailureToS, in_failure_kept, in_failure);
-    }
+    const std::vector<bool> all(data.gps.size(), true);
     const Score slam = ScoreTrajectory(track, data.gps, keep, scored_point);
     const Score dr = ScoreTrajectory(dead_reckoning, data.gps, keep, scored_point);
+    const Score slam_jump = ScoreTrajectory(track, data.gps, jump_keep, scored_point);
+    const Score slam_all = ScoreTrajectory(track, data.gps, all, scored_point);
 
     const sws::mapping::LandmarkMap landmarks = ekf.Landmarks();
     int seen_twice = 0;
@@ -537,13 +358,21 @@ int main(int argc, char** argv) {
                 data.odometry.size(), data.trees.size(), data.gps.size());
     std::printf("  landmarks %zu (candidates pending %d); observations: %d updates, %d discarded, %d candidate sightings\n",
                 landmarks.size(), ekf.CandidateCount(), total.updated, total.discarded, total.candidate);
-    std::printf("  GPS: %d of %zu fixes kept by the jump filter (+-5 s dead-reckoning fit, 1.0 m)\n", kept, data.gps.size());
-    std::printf("  SLAM  vs GPS (Huber-robust rigid fit): RMSE %.3f m, median %.3f m, p90 %.3f m, max %.3f m\n",
-                Rms(slam.errors), Median(slam.errors), Percentile(slam.errors, 0.9),
-                *std::max_element(slam.errors.begin(), slam.errors.end()));
-    const std::vector<double> good = slam.ErrorsOutside(kGpsFailureFromS, kGpsFailureToS);
-    std::printf("  SLAM  vs GPS without %.0f-%.0f s (GPS failure, SOURCE.md): RMSE %.3f m, median %.3f m, %zu fixes\n",
-                kGpsFailureFromS, kGpsFailureToS, Rms(good), Median(good), good.size());
+    std::printf("  GPS: %d of %zu fixes pass the jump filter (+-5 s dead-reckoning fit of the laser point, 1.0 m);\n"
+                "       %d of them outside the failing-receiver stretches:", kept_jump, data.gps.size(), kept);
+    for (const auto& [from, to] : failing_spans) std::printf(" %.0f-%.0f s", from, to);
+    std::printf("\n");
+    const auto print_score = [](const char* what, const Score& score) {
+      std::printf("  SLAM vs %-38s RMSE %.3f m, median %.3f m, p90 %.3f m, max %.3f m (%zu fixes)\n", what,
+                  Rms(score.errors), Median(score.errors), Percentile(score.errors, 0.9),
+                  *std::max_element(score.errors.begin(), score.errors.end()), score.errors.size());
+    };
+    print_score("GPS, jump + failing-receiver filter:", slam);
+    print_score("GPS, jump filter only:", slam_jump);
+    print_score("GPS, every fix (no filter):", slam_all);
+    const std::vector<double> good = slam_jump.ErrorsOutside(kGpsFailureFromS, kGpsFailureToS);
+    std::printf("  (diagnostic) jump filter only, without %.0f-%.0f s by hand (SOURCE.md): RMSE %.3f m, median %.3f m\n",
+                kGpsFailureFromS, kGpsFailureToS, Rms(good), Median(good));
     std::printf("  dead reckoning vs GPS:                 RMSE %.3f m, median %.3f m\n", Rms(dr.errors), Median(dr.errors));
     std::printf("  run time %.2f s (SLAM loop, one core) + %.2f s reading the text files\n", run_s, read_s);
 
@@ -579,12 +408,17 @@ int main(int argc, char** argv) {
     j["median_m"] = Median(slam.errors);
     j["p90_m"] = Percentile(slam.errors, 0.9);
     j["max_m"] = *std::max_element(slam.errors.begin(), slam.errors.end());
-    j["rmse_without_gps_failure_m"] = Rms(good);
-    j["median_without_gps_failure_m"] = Median(good);
-    j["gps_failure_excluded_s"] = {kGpsFailureFromS, kGpsFailureToS};
+    j["gps_fixes_kept"] = kept;
+    j["gps_failing_spans_s"] = failing_spans;
+    j["rmse_jump_filter_only_m"] = Rms(slam_jump.errors);
+    j["median_jump_filter_only_m"] = Median(slam_jump.errors);
+    j["gps_fixes_jump_filter_only"] = kept_jump;
+    j["rmse_all_fixes_m"] = Rms(slam_all.errors);
+    j["median_all_fixes_m"] = Median(slam_all.errors);
+    j["rmse_jump_filter_without_hand_picked_failure_m"] = Rms(good);
+    j["hand_picked_failure_s"] = {kGpsFailureFromS, kGpsFailureToS};
     j["dead_reckoning_rmse_m"] = Rms(dr.errors);
     j["dead_reckoning_median_m"] = Median(dr.errors);
-    j["gps_fixes_kept"] = kept;
     j["gps_fixes"] = data.gps.size();
     j["updates"] = total.updated;
     j["discarded"] = total.discarded;

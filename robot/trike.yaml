@@ -54,10 +54,10 @@ lidars:
     range_sigma_m: 0.01
     min_albedo: 0.06
     dropout_probability: 0.6
-  - name: lidar_rear           # scans horizontally behind the trike
-    model: SICK LMS291-S05
+  - name: lidar_rear           # scans horizontally behind the trike, at 0.5 deg: neighbouring
+    model: SICK LMS291-S05     # returns 7 cm apart at 8 m, inside the 10 cm cluster distance (Sect. 4.3)
     mount: {xyz_m: [-0.45, 0.0, 0.75], rpy_rad: [0.0, 0.0, 3.1415927]}
-    beams: 181
+    beams: 361
     fov_rad: 3.1415927
     rate_hz: 75.0
     range_min_m: 0.2

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: set up, build, generate the paper's test area (worlds/lehigh_loop.yaml) and
 # render it, record a short wheelchair drive with every sensor on, render a clip of it with its
-# lidar hits, and say where everything is.
+# lidar hits, record the mapping trike's lap, build the landmark map from it and score it against
+# the world's ground truth beside the paper's figures, and say where everything is.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh sws
@@ -17,6 +18,15 @@ echo
 $sws sim record --world worlds/lehigh_loop.yaml --robot wheelchair --route 9:7 --seed 1 --out "$out/wheelchair_9_to_7.swslog"
 $sws log info "$out/wheelchair_9_to_7.swslog" | tail -n 11
 $sws clip "$out/wheelchair_9_to_7.swslog" --out "$out/wheelchair_9_to_7.mp4" --camera chase --overlay lidar --duration 40
+echo
+# The mapping trike's lap (22 simulated minutes, about 40 s) and the map built from it.
+$sws sim record --world worlds/lehigh_loop.yaml --robot trike --seed 1 --out "$out/trike_lap.swslog"
+$sws map build "$out/trike_lap.swslog" --out "$out/map" --anchors "$out/lehigh_loop/anchors.yaml"
+for v in v1 v2; do
+  echo
+  echo "map $v:"
+  $sws map eval "$out/map" --truth "$out/lehigh_loop" --map $v | head -n 4 | tail -n 3
+done
 cat <<MSG
 
 Paper (section 6): loop ~944 m, 187 poles, ~8.5 % grades, 6 street crossings, 10 destinations.
@@ -26,4 +36,7 @@ Pictures:      $out/lehigh_loop_top.png  (map: poles by type, route, stops, dest
                $out/lehigh_loop_street.png  (street view from the loop)
 Run log:       $out/wheelchair_9_to_7.swslog  (SQLite; docs/log-format.md; sws log info)
 Clip:          $out/wheelchair_9_to_7.mp4  (chase camera, lidar hits in red)
+Map:           $out/map/  (landmarks_v1.geojson, landmarks.geojson = v2, map.json, trajectories;
+               docs/map-files.md). The v1 map sits where the simulated GPS put the trike (metres
+               off under multipath); refining it to the paper's accuracy is work in progress.
 MSG

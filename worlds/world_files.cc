@@ -56,7 +56,8 @@ Json DistractorsGeoJson(const World& world) {
 }
 
 std::string AnchorsYaml(const World& world, double sigma_m) {
-  // Block corners within a few metres of the loop: where the paper tagged one landmark each.
+  // Block corners within a few metres of the loop: where the paper tagged one landmark each,
+  // the tree or lamp post nearest the corner.
   RandomStream random(world.seed, "anchors");
   std::string out = fmt::format(
       "# Satellite-tagged landmarks for the map refinement (paper section 4.3): one pole near each\n"
@@ -73,7 +74,9 @@ std::string AnchorsYaml(const World& world, double sigma_m) {
       const Pole* best = nullptr;
       for (const Pole& p : world.poles) {
         const double d = (p.position - corner).norm();
-        if (d < 12.0 && !used.count(p.id) && !p.bike_chained && !p.bagged &&
+        // Trees and lamp posts: what one can click on a satellite image (crowns, shadows).
+        const bool visible_from_above = p.type == PoleType::kTree || p.type == PoleType::kLampPost;
+        if (d < 15.0 && visible_from_above && !used.count(p.id) && !p.bike_chained && !p.bagged &&
             (!best || d < (best->position - corner).norm()))
           best = &p;
       }

@@ -50,19 +50,16 @@ void RunBuild(const BuildOptions& o) {
   const mapping::MapBuildConfig config =
       o.config_file.empty() ? mapping::MapBuildConfig{} : LoadConfigFile<mapping::MapBuildConfig>(o.config_file);
   io::LogReader log(o.log_file);
+  const MapFrame frame(mapping::ReadTrikeGeometry(log).origin);  // checks the log before any work
+  std::vector<mapping::Anchor> anchors;
+  if (!o.anchors_file.empty()) anchors = mapping::LoadAnchors(o.anchors_file, frame);
   io::OutputDirectory out(o.out_dir);  // nothing appears in DIR unless every file is written
   mapping::MapBuildResult r;
   std::vector<mapping::ClusterTrace> trace;
   {
     ProgressBar bar("map build", "%");
-    r = mapping::BuildMap(log, config, [&](const std::string&, double f) { bar.Update(100 * f, 100); },
+    r = mapping::BuildMap(log, config, anchors, [&](const std::string&, double f) { bar.Update(100 * f, 100); },
                           o.trace ? &trace : nullptr);
-  }
-  const MapFrame frame(r.geometry.origin);
-  std::vector<mapping::Anchor> anchors;
-  if (!o.anchors_file.empty()) {
-    anchors = mapping::LoadAnchors(o.anchors_file, frame);
-    mapping::CheckAnchorIds(anchors, r.v1, o.anchors_file);
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -84,10 +81,26 @@ void RunBuild(const BuildOptions& o) {
                       {"attitude_updates", r.poses.attitude_updates},
                       {"pose_rmse_m", Round(r.pose_rmse_m)},
                       {"pose_max_error_m", Round(r.pose_max_error_m)},
+                      {"anchor_fixes", r.anchor_fixes},
+                      {"anchored_pose_rmse_m", Round(r.anchored_pose_rmse_m)},
+                      {"anchored_pose_max_error_m", Round(r.anchored_pose_max_error_m)},
+                      {"refined_pose_rmse_m", Round(r.refined_pose_rmse_m)},
+                      {"refined_pose_max_error_m", Round(r.refined_pose_max_error_m)},
                       {"landmarks_v1", r.v1.size()},
                       {"landmarks_v2", r.v2.size()},
                       {"refinement", r.refinement},
                       {"anchors", anchors.size()},
+                      {"refinement_stats", {{"rear_scans", r.refined.scans},
+                                            {"detections", r.refined.detections},
+                                            {"ground_rejected", r.refined.ground_rejected},
+                                            {"moving_rejected", r.refined.moving_rejected},
+                                            {"discarded", r.refined.outcomes.discarded},
+                                            {"updated", r.refined.outcomes.updated},
+                                            {"moved_from_v1", r.refined.outcomes.moved_from_prior},
+                                            {"anchored", r.refined.outcomes.anchored},
+                                            {"anchors_tagged", r.refined.anchors_tagged},
+                                            {"refined", r.refined.refined},
+                                            {"unrefined", r.refined.unrefined}}},
                       {"segmentation", segmentation},
                       {"stage_s", stages},
                       {"wall_s", Round(wall_s, 1e-3)},
@@ -97,6 +110,16 @@ void RunBuild(const BuildOptions& o) {
   out.Add("landmarks.geojson", mapping::LandmarkMapGeoJson(frame, r.v2, "landmark_map_v2").dump(1) + "\n");
   out.Add("map.json", summary.dump(2) + "\n");
   out.Add("trajectory.tum", TumTrajectory(r.poses.track));
+  {
+    std::string refined = "# timestamp_s x_m y_m z_m qx qy qz qw (EKF-SLAM refined map_from_base, planar)\n";
+    for (size_t i = 0; i < r.refined.trajectory.size(); i += 8) {
+      const mapping::RefinedPose& p = r.refined.trajectory[i];
+      const double h = p.map_from_base.rotation() / 2;
+      refined += fmt::format("{:.6f} {:.4f} {:.4f} 0 0 0 {:.6f} {:.6f}\n", p.stamp.seconds(), p.map_from_base.translation().x(),
+                             p.map_from_base.translation().y(), std::sin(h), std::cos(h));
+    }
+    out.Add("trajectory_refined.tum", refined);
+  }
   if (o.trace) {
     io::Json features = io::Json::array();
     for (const mapping::ClusterTrace& c : trace)
@@ -109,6 +132,10 @@ void RunBuild(const BuildOptions& o) {
                                            {"lambda", {c.shape.eigenvalues(0), c.shape.eigenvalues(1), c.shape.eigenvalues(2)}},
                                            {"leg_band_width_m", Round(c.shape.leg_band_width_m, 1e-3)},
                                            {"torso_band_width_m", Round(c.shape.torso_band_width_m, 1e-3)}}));
+    io::Json rear = io::Json::array();
+    for (const Eigen::Vector2d& d : r.refined.detections_on_v1)
+      rear.push_back(io::GeoJsonPoint(frame, d, {{"x_m", Round(d.x())}, {"y_m", Round(d.y())}}));
+    out.Add("rear_detections.geojson", io::GeoJsonCollection(frame, std::move(rear), {{"kind", "rear_lidar_detections_on_v1_trajectory"}}).dump() + "\n");
     out.Add("clusters.geojson", io::GeoJsonCollection(frame, std::move(features), {{"kind", "cluster_trace"}}).dump(1) + "\n");
   }
   out.Commit();

@@ -278,15 +278,18 @@ EkfSlamUpdateStats EkfSlam::Update(const std::vector<Observation>& observations,
   for (int j = 0; j < static_cast<int>(prior_.size()); ++j) {
     if (prior_[j].moved) continue;
     const Landmark& l = prior_[j].landmark;
-    const Eigen::Vector3d landmark(l.position_m.x(), l.position_m.y(), l.signature_m);
+    // The prior seen in the filter's frame (SetPriorFrame).
+    const Eigen::Vector2d position = state_from_prior_ * l.position_m;
+    const Eigen::Matrix2d rotation = state_from_prior_.RotationMatrix();
+    const Eigen::Vector3d landmark(position.x(), position.y(), l.signature_m);
     Eigen::Matrix3d pmm = Eigen::Matrix3d::Zero();
-    pmm.topLeftCorner<2, 2>() = l.covariance_m2;
+    pmm.topLeftCorner<2, 2>() = rotation * l.covariance_m2 * rotation.transpose();
     pmm(2, 2) = l.signature_sigma_m * l.signature_sigma_m;
     const double sigma_landmark = std::sqrt(l.covariance_m2.trace());
     for (int i = 0; i < m; ++i) {
       if (!usable[i]) continue;
       const double radius = std::sqrt(gate_max) * (search_base[i] + sigma_landmark) + 1e-9;
-      if ((l.position_m - projected[i]).squaredNorm() > radius * radius) continue;
+      if ((position - projected[i]).squaredNorm() > radius * radius) continue;
       consider(i, -1 - j, landmark, pmm, Eigen::Matrix3d::Zero());
     }
   }
@@ -334,6 +337,16 @@ EkfSlamUpdateStats EkfSlam::Update(const std::vector<Observation>& observations,
       landmarks_.push_back({prior.landmark.id, 0, {prior.landmark.id, anchor.name}});
       batch.push_back({i, LandmarkCount() - 1});
       ++stats.anchored;
+    } else if (config_.moved_keeps_prior) {
+      // The v1 landmark enters with its own mean and covariance (Eq. 13), in the filter's frame,
+      // and the observation updates it: v1's GPS-registered positions keep the filter anchored
+      // between the satellite-tagged landmarks.
+      const Eigen::Matrix2d rotation = state_from_prior_.RotationMatrix();
+      const double ss = prior.landmark.signature_sigma_m;
+      AddAt(state_from_prior_ * prior.landmark.position_m, rotation * prior.landmark.covariance_m2 * rotation.transpose(),
+            prior.landmark.signature_m, ss * ss);
+      landmarks_.push_back({prior.landmark.id, 0, {prior.landmark.id, ""}});
+      batch.push_back({i, LandmarkCount() - 1});
     } else {
       moved_from_observation.push_back(i);
     }

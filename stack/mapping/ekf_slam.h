@@ -43,6 +43,10 @@ struct EkfSlamConfig {
   // A candidate unseen over this much travel, or over this many updates, is dropped.
   double candidate_max_travel_m = 10.0;
   int candidate_max_missed_updates = 20;
+  // Outcome (3) without an anchor: true, the M_v1 landmark enters M_v2 with its mean and
+  // covariance and the observation updates it (the paper's "removed from M_v1 and added to
+  // M_v2"); false, it is initialised from the observation alone.
+  bool moved_keeps_prior = true;
   // An Anchor with landmark_id -1 tags the nearest M_v1 landmark within this distance.
   double anchor_match_radius_m = 2.0;
 
@@ -60,6 +64,7 @@ struct EkfSlamConfig {
     a("candidate_max_travel_m", candidate_max_travel_m, {0.0, 1e6});
     a("candidate_max_missed_updates", candidate_max_missed_updates, {0, 1000000});
     a("anchor_match_radius_m", anchor_match_radius_m, {0.0, 1000.0});
+    a("moved_keeps_prior", moved_keeps_prior);
   }
 };
 
@@ -103,6 +108,11 @@ class EkfSlam {
   // anchors tag one landmark; and on duplicate landmark ids.
   void SetPriorMap(const LandmarkMap& prior, const std::vector<Anchor>& anchors = {});
 
+  // Where the prior map's frame sits in the filter's: M_v1 positions are mapped through it
+  // before association. M_v1 was built from a GPS-registered trajectory whose error drifts
+  // slowly; once anchors have pulled the filter into the true frame, the caller passes the
+  // current offset between the filter's pose and the v1 trajectory's (identity by default).
+  void SetPriorFrame(const Rigid2d& state_from_prior) { state_from_prior_ = state_from_prior; }
   // Motion: previous_from_current is the body's motion since the last Predict, in the previous
   // body frame, with the covariance of (x, y, theta) of that increment.
   void Predict(const Rigid2d& previous_from_current, const Eigen::Matrix3d& covariance);
@@ -175,6 +185,7 @@ class EkfSlam {
   Eigen::MatrixXd p_;          // capacity >= dim_; lower triangle of the leading dim_ x dim_ block
   std::vector<SlamLandmark> landmarks_;
   std::vector<PriorLandmark> prior_;
+  Rigid2d state_from_prior_;
   std::vector<Anchor> anchors_;
   std::vector<Candidate> candidates_;
   int next_id_ = 0;

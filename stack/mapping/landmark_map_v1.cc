@@ -20,7 +20,9 @@ LandmarkEstimate LandmarkFromRangeBearing(const Rigid2d& pose, const Eigen::Matr
   return out;
 }
 
-LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& input, const LandmarkMapV1Config& config) {
+LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& input, const LandmarkMapV1Config& config,
+                               std::vector<std::vector<int>>* members) {
+  if (members) members->clear();
   std::vector<const LandmarkCandidate*> candidates;
   for (const LandmarkCandidate& c : input) candidates.push_back(&c);
   std::stable_sort(candidates.begin(), candidates.end(),
@@ -46,7 +48,9 @@ LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& input, cons
       if ((l.position_m - e.mean).norm() < config.merge_radius_m &&
           (!same || (l.position_m - e.mean).norm() < (same->position_m - e.mean).norm()))
         same = &l;
+    const int index = static_cast<int>(c - input.data());
     if (same) {
+      if (members) (*members)[static_cast<size_t>(same->id)].push_back(index);
       // Information-weighted fusion of the two sightings.
       const Eigen::Matrix2d info_a = same->covariance_m2.inverse(), info_b = e.covariance.inverse();
       const Eigen::Matrix2d cov = (info_a + info_b).inverse();
@@ -66,6 +70,7 @@ LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& input, cons
     l.observations = 1;
     l.height_m = c->shape.height_m;
     map.push_back(l);
+    if (members) members->push_back({index});
   }
   return map;
 }

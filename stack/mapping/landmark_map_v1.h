@@ -39,6 +39,8 @@ LandmarkEstimate LandmarkFromRangeBearing(const Rigid2d& pose, const Eigen::Matr
                                           double phi, const Eigen::Matrix2d& q);
 
 // M_v1 (Eq. 14) from the candidates of all side lidars; ids count from 0 in time order.
-LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& candidates, const LandmarkMapV1Config& config);
+// members, when given, receives per landmark the indices of the candidates fused into it.
+LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& candidates, const LandmarkMapV1Config& config,
+                               std::vector<std::vector<int>>* members = nullptr);
 
 }  // namespace sws::mapping

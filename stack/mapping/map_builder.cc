@@ -2,8 +2,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <tuple>
 
 #include "stack/common/error.h"
+#include "stack/mapping/anchors_file.h"
 #include "stack/msgs/pose.h"
 
 namespace sws::mapping {
@@ -13,8 +15,8 @@ using Clock = std::chrono::steady_clock;
 double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 }  // namespace
 
-MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, const MapBuildProgress& progress,
-                        std::vector<ClusterTrace>* trace) {
+MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, const std::vector<Anchor>& anchors,
+                        const MapBuildProgress& progress, std::vector<ClusterTrace>* trace) {
   const TrikeStreams streams;
   MapBuildResult r;
   r.log_duration_s = log.duration().seconds();
@@ -43,21 +45,23 @@ MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, 
   }
   r.stage_s["poses"] = Since(t0);
 
-  if (const io::StreamInfo* gt = log.FindStream(streams.ground_truth); gt && gt->count > 0) {
+  std::vector<msgs::PoseStamped> truth;
+  if (const io::StreamInfo* gt = log.FindStream(streams.ground_truth); gt && gt->count > 0)
+    truth = log.Read<msgs::PoseStamped>(streams.ground_truth);
+  // RMS and max xy error of a pose track against the ground truth; (-1, -1) without one.
+  const auto track_error = [&](const PoseTrack& track) {
     double sum = 0, worst = 0;
     int n = 0;
-    for (const msgs::PoseStamped& p : log.Read<msgs::PoseStamped>(streams.ground_truth)) {
-      if (!r.poses.track.Covers(p.stamp)) continue;
-      const double e = (r.poses.track.At(p.stamp).state.head<2>() - p.parent_from_child.translation().head<2>()).norm();
+    for (const msgs::PoseStamped& p : truth) {
+      if (!track.Covers(p.stamp)) continue;
+      const double e = (track.At(p.stamp).state.head<2>() - p.parent_from_child.translation().head<2>()).norm();
       sum += e * e;
       worst = std::max(worst, e);
       ++n;
     }
-    if (n > 0) {
-      r.pose_rmse_m = std::sqrt(sum / n);
-      r.pose_max_error_m = worst;
-    }
-  }
+    return n > 0 ? std::pair(std::sqrt(sum / n), worst) : std::pair(-1.0, -1.0);
+  };
+  std::tie(r.pose_rmse_m, r.pose_max_error_m) = track_error(r.poses.track);
 
   int done = 0;
   for (const std::string& lidar : {streams.lidar_left, streams.lidar_right}) {
@@ -72,9 +76,52 @@ MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, 
   }
   report("map v1", 0.9);
   t0 = Clock::now();
-  r.v1 = BuildLandmarkMapV1(r.candidates, config.v1);
+  std::vector<std::vector<int>> members;
+  r.v1 = BuildLandmarkMapV1(r.candidates, config.v1, &members);
+  CheckAnchorIds(anchors, r.v1, "anchors");
+  for (int pass = 0; config.anchor_pose_fixes && !anchors.empty() && pass < config.anchor_fix_passes; ++pass) {
+    std::vector<PositionFix> fixes;
+    for (const Anchor& a : TagAnchors(anchors, r.v1, config.refinement)) {
+      const Landmark& l = r.v1[static_cast<size_t>(a.landmark_id)];
+      for (int c : members[static_cast<size_t>(a.landmark_id)]) {
+        const PoseSample& seen = r.candidates[static_cast<size_t>(c)].pose;
+        fixes.push_back({seen.stamp, seen.state.head<2>() + (a.position_m - l.position_m),
+                         Eigen::Matrix2d::Identity() * a.sigma_m * a.sigma_m});
+      }
+    }
+    r.anchor_fixes = static_cast<int>(fixes.size());
+    TrikePoseEstimate again = EstimateTrikePoses(log, r.geometry, config.poses, streams, fixes);
+    // Move each candidate with the change of the pose it was seen from, and rebuild v1.
+    for (LandmarkCandidate& c : r.candidates) {
+      const PoseSample now = again.track.At(c.pose.stamp);
+      const Rigid3d change = now.MapFromBase() * c.pose.MapFromBase().inverse();
+      c.centroid_m = change * c.centroid_m;
+      c.sensor_xy = (change * Eigen::Vector3d(c.sensor_xy.x(), c.sensor_xy.y(), c.pose.state(2))).head<2>();
+      c.pose = now;
+    }
+    r.poses = std::move(again);
+    std::tie(r.anchored_pose_rmse_m, r.anchored_pose_max_error_m) = track_error(r.poses.track);
+    r.v1 = BuildLandmarkMapV1(r.candidates, config.v1, &members);
+  }
   r.stage_s["map_v1"] = Since(t0);
-  r.v2 = r.v1;  // refinement (section 4.3) replaces this
+  report("refinement", 0.92);
+  t0 = Clock::now();
+  r.refined = RefineMap(log, r.geometry, r.poses.track, r.v1, anchors, config.refinement, streams, trace != nullptr);
+  r.v2 = r.refined.v2;
+  r.refinement = "ekf_slam";
+  if (!truth.empty() && !r.refined.trajectory.empty()) {
+    double sum = 0, worst = 0;
+    size_t j = 0;
+    for (const RefinedPose& p : r.refined.trajectory) {
+      while (j + 1 < truth.size() && truth[j + 1].stamp <= p.stamp) ++j;
+      const double e = (p.map_from_base.translation() - truth[j].parent_from_child.translation().head<2>()).norm();
+      sum += e * e;
+      worst = std::max(worst, e);
+    }
+    r.refined_pose_rmse_m = std::sqrt(sum / static_cast<double>(r.refined.trajectory.size()));
+    r.refined_pose_max_error_m = worst;
+  }
+  r.stage_s["refinement"] = Since(t0);
   report("done", 1.0);
   return r;
 }

@@ -10,6 +10,7 @@
 #include "stack/io/swslog_reader.h"
 #include "stack/mapping/landmark_map_v1.h"
 #include "stack/mapping/landmark_segmentation.h"
+#include "stack/mapping/map_refinement.h"
 #include "stack/mapping/trike_pose_estimation.h"
 
 namespace sws::mapping {
@@ -21,6 +22,12 @@ struct MapBuildConfig {
   TrikePoseEstimationConfig poses;
   LandmarkSegmentationConfig segmentation;
   LandmarkMapV1Config v1;
+  MapRefinementConfig refinement;
+  // Before the refinement, tagged anchors seen by the side lidars become position fixes of the
+  // trike at those instants (sigma of the anchor), the poses are estimated again and v1 is
+  // rebuilt: the GPS error, metres under multipath, no longer sets v1's error between corners.
+  bool anchor_pose_fixes = true;
+  int anchor_fix_passes = 2;  // tag, fix, rebuild v1; again on the better v1
 
   template <class A>
   void Visit(A& a) {
@@ -28,6 +35,9 @@ struct MapBuildConfig {
     a("poses", poses);
     a("segmentation", segmentation);
     a("v1", v1);
+    a("refinement", refinement);
+    a("anchor_pose_fixes", anchor_pose_fixes);
+    a("anchor_fix_passes", anchor_fix_passes, {1, 10});
   }
 };
 
@@ -37,20 +47,24 @@ struct MapBuildResult {
   std::vector<LandmarkCandidate> candidates;
   SegmentationStats segmentation;
   LandmarkMap v1;
+  int anchor_fixes = 0;  // position fixes from anchors in the second pose estimation
   LandmarkMap v2;
   std::string refinement = "none";
+  MapRefinementResult refined;
   std::map<std::string, double> stage_s;  // wall time per stage
   double log_duration_s = 0.0;
   // Against the log's ground_truth stream when it has one (simulated logs): xy error of the
   // pose track, RMS and max (m); negative when there is no ground truth.
   double pose_rmse_m = -1.0, pose_max_error_m = -1.0;
+  double anchored_pose_rmse_m = -1.0, anchored_pose_max_error_m = -1.0;  // after the anchor fixes
+  double refined_pose_rmse_m = -1.0, refined_pose_max_error_m = -1.0;  // of the SLAM's trajectory
 };
 
 // progress(stage, fraction 0..1) is called now and then.
 using MapBuildProgress = std::function<void(const std::string& stage, double fraction)>;
 
 // trace: when set, receives every cluster of every window with its verdict.
-MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, const MapBuildProgress& progress = {},
-                        std::vector<ClusterTrace>* trace = nullptr);
+MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, const std::vector<Anchor>& anchors,
+                        const MapBuildProgress& progress = {}, std::vector<ClusterTrace>* trace = nullptr);
 
 }  // namespace sws::mapping

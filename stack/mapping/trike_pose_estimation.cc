@@ -1,8 +1,11 @@
 #include "stack/mapping/trike_pose_estimation.h"
 
+#include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
+#include "stack/common/angle.h"
 #include "stack/common/error.h"
 #include "stack/msgs/gps_fix.h"
 #include "stack/msgs/imu.h"
@@ -21,7 +24,10 @@ double Roll(const Eigen::Quaterniond& map_from_body) {
 }
 
 TrikePoseEstimate EstimateTrikePoses(const io::LogReader& log, const TrikeGeometry& geometry,
-                                     const TrikePoseEstimationConfig& config, const TrikeStreams& streams) {
+                                     const TrikePoseEstimationConfig& config, const TrikeStreams& streams,
+                                     std::vector<PositionFix> fixes) {
+  std::sort(fixes.begin(), fixes.end(), [](const PositionFix& a, const PositionFix& b) { return a.stamp < b.stamp; });
+  size_t next_fix = 0;
   const MapFrame frame(geometry.origin);
   const Eigen::Quaterniond imu_from_base = geometry.BaseFromSensor(streams.imu).rotation().conjugate();
   const Eigen::Vector2d antenna_xy = geometry.base_from_gps_antenna.head<2>();
@@ -32,19 +38,36 @@ TrikePoseEstimate EstimateTrikePoses(const io::LogReader& log, const TrikeGeomet
   std::optional<Time> last_attitude_update;
   TrikePoseEstimate out;
   std::vector<PoseSample> samples;
+  // Per sample, what the smoother needs: the Jacobian into it and its predicted state.
+  struct PredictionRecord {
+    TrikePoseEkf::Covariance jacobian;
+    TrikePoseEkf::State predicted_state;
+    TrikePoseEkf::Covariance predicted_covariance;
+  };
+  std::vector<PredictionRecord> smoother;
   samples.reserve(static_cast<size_t>(log.Stream(streams.wheel_ticks).count));
 
   io::LogCursor cursor = log.Merge({streams.wheel_ticks, streams.imu, streams.gps});
   while (std::optional<io::LogRecord> r = cursor.Next()) {
+    for (; next_fix < fixes.size() && fixes[next_fix].stamp <= r->stamp(); ++next_fix) {
+      if (ekf) ekf->UpdateGps(fixes[next_fix].base_xy_m, fixes[next_fix].covariance);
+    }
     if (const auto* ticks = std::get_if<msgs::WheelTicks>(&r->message)) {
       if (ekf && last_ticks) {
         const double per_tick = 2.0 * M_PI * geometry.wheel_radius_m / std::max(1, ticks->ticks_per_revolution);
         const double dl_left = static_cast<double>(ticks->left_ticks - last_ticks->left_ticks) * per_tick;
         const double dl_right = static_cast<double>(ticks->right_ticks - last_ticks->right_ticks) * per_tick;
-        ekf->Predict((dl_left + dl_right) / 2, (dl_right - dl_left) / geometry.track_width_m);
+        const double dl = (dl_left + dl_right) / 2;
+        if (!samples.empty()) {  // the previous sample has had all its updates: filtered
+          samples.back().state = ekf->state();
+          samples.back().covariance = ekf->covariance();
+        }
+        const TrikePoseEkf::Covariance f = TrikePoseEkf::StateJacobian(ekf->state(), dl);
+        ekf->Predict(dl, (dl_right - dl_left) / geometry.track_width_m);
         ++out.predictions;
         samples.push_back({ticks->stamp, ekf->state(), ekf->covariance(),
                            last_attitude ? Roll(last_attitude->orientation * imu_from_base) : 0.0});
+        if (config.smooth) smoother.push_back({f, ekf->state(), ekf->covariance()});
       }
       last_ticks = *ticks;
     } else if (const auto* imu = std::get_if<msgs::Imu>(&r->message)) {
@@ -89,7 +112,24 @@ TrikePoseEstimate EstimateTrikePoses(const io::LogReader& log, const TrikeGeomet
     }
   }
   if (!ekf) throw InputError(log.path().string() + ": stream '" + streams.gps + "' has no valid fix; the map frame cannot be anchored");
+  if (!samples.empty()) {
+    samples.back().state = ekf->state();
+    samples.back().covariance = ekf->covariance();
+  }
   if (samples.size() < 2) throw InputError(log.path().string() + ": stream '" + streams.wheel_ticks + "' has fewer than two messages after the first GPS fix");
+  if (config.smooth) {
+    // Rauch-Tung-Striebel: x_s(k) = x_f(k) + C (x_s(k+1) - x_p(k+1)), C = P_f(k) F' P_p(k+1)^-1.
+    for (size_t k = samples.size() - 1; k-- > 0;) {
+      const PredictionRecord& next = smoother[k + 1];
+      const TrikePoseEkf::Covariance c =
+          next.predicted_covariance.ldlt().solve(next.jacobian * samples[k].covariance).transpose();
+      TrikePoseEkf::State dx = samples[k + 1].state - next.predicted_state;
+      dx(3) = WrapAngle(dx(3));
+      samples[k].state += c * dx;
+      samples[k].state(3) = WrapAngle(samples[k].state(3));
+      samples[k].covariance += c * (samples[k + 1].covariance - next.predicted_covariance) * c.transpose();
+    }
+  }
   out.track = PoseTrack(std::move(samples));
   return out;
 }

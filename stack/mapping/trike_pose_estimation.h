@@ -15,11 +15,20 @@ struct TrikePoseEstimationConfig {
   TrikePoseEkfConfig ekf;
   double initial_position_sigma_m = 3.0;
   double initial_heading_sigma_rad = 0.05;
-  double gps_sigma_scale = 1.0;  // multiplies the receiver's reported sigma (it may be optimistic)
+  // Multiplies the receiver's reported sigma: under multipath it reports about a third of its
+  // real error (measured on the simulated GPS: 1.9 m reported, 6 m RMS true), and its errors are
+  // correlated over tens of seconds, so 4 fixes a second are far fewer independent ones.
+  double gps_sigma_scale = 10.0;
   // Attitude updates (Eq. 7-8) at most this often: the device's attitude errors are slow drifts,
   // not white noise, so 100 independent updates a second would make the filter overconfident.
-  double attitude_rate_hz = 100.0;
-  bool use_imu_yaw = true;       // false: yaw from the encoders (and GPS), pitch from the IMU
+  double attitude_rate_hz = 1.0;
+  // false: yaw from the encoders (and GPS), pitch from the IMU. The 3DM-GX3's yaw drifts by up
+  // to 0.2 rad over minutes (its reported sigma says so) while the encoders keep the heading to
+  // a few mrad per corner, so the encoders are trusted with yaw by default.
+  bool use_imu_yaw = false;
+  // The map is built after the drive, so every pose can use every measurement: a Rauch-Tung-
+  // Striebel pass backwards over the EKF's estimates (false: the forward filter alone).
+  bool smooth = true;
 
   template <class A>
   void Visit(A& a) {
@@ -29,7 +38,16 @@ struct TrikePoseEstimationConfig {
     a("gps_sigma_scale", gps_sigma_scale, {0.1, 1000.0});
     a("attitude_rate_hz", attitude_rate_hz, {0.0, 1000.0});
     a("use_imu_yaw", use_imu_yaw);
+    a("smooth", smooth);
   }
+};
+
+// A position of base_link known from elsewhere at one instant (a tagged anchor seen by the side
+// lidar then), applied like a GPS fix (Eq. 5-6) with its covariance.
+struct PositionFix {
+  Time stamp;
+  Eigen::Vector2d base_xy_m = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();
 };
 
 struct TrikePoseEstimate {
@@ -41,7 +59,8 @@ struct TrikePoseEstimate {
 
 // Throws InputError naming the log when it has no valid GPS fix or no encoder data.
 TrikePoseEstimate EstimateTrikePoses(const io::LogReader& log, const TrikeGeometry& geometry,
-                                     const TrikePoseEstimationConfig& config = {}, const TrikeStreams& streams = {});
+                                     const TrikePoseEstimationConfig& config = {}, const TrikeStreams& streams = {},
+                                     std::vector<PositionFix> fixes = {});
 
 // Yaw and pitch (beta > 0 nose up) of the body x axis under `map_from_body`.
 Eigen::Vector2d YawPitch(const Eigen::Quaterniond& map_from_body);

@@ -2,6 +2,7 @@
 #include "stack/perception/ground_removal.h"
 
 #include <pcl/ModelCoefficients.h>
+#include <pcl/console/print.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/method_types.h>
@@ -12,6 +13,12 @@ namespace sws::perception {
 
 std::optional<GroundPlane> FitGroundPlane(const Points3& points, const GroundRemovalConfig& config) {
   if (points.size() < 3) return std::nullopt;
+  // "No plane" is an expected outcome here, not an error for PCL to print.
+  static const bool quiet = [] {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    return true;
+  }();
+  (void)quiet;
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   cloud->resize(points.size());
   for (size_t i = 0; i < points.size(); ++i) (*cloud)[i] = pcl::PointXYZ(points[i].x(), points[i].y(), points[i].z());

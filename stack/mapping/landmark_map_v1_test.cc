@@ -1,0 +1,109 @@
+#include "stack/mapping/landmark_map_v1.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+
+#include "stack/common/random.h"
+#include "stack/mapping/map_refinement.h"
+
+namespace sws::mapping {
+namespace {
+
+// Eq. 13 against Monte Carlo: sample the pose (x, y, theta) and the lidar's (rho, phi), push each
+// sample through Eq. 9, and compare the sample covariance with H_t S_t H_t' + H_Q Q H_Q'.
+TEST(LandmarkMapV1, Equation13MatchesMonteCarlo) {
+  RandomStream random(21, "eq13");
+  const Rigid2d pose(10.0, -4.0, 0.7);
+  Eigen::Matrix3d pose_cov;
+  pose_cov << 0.04, 0.01, 0.002, 0.01, 0.09, -0.001, 0.002, -0.001, 0.0004;
+  const double rho = 3.5, phi = -1.2;
+  const Eigen::Matrix2d q = Eigen::Vector2d(0.03 * 0.03, 0.01 * 0.01).asDiagonal();
+  const LandmarkEstimate e = LandmarkFromRangeBearing(pose, pose_cov, rho, phi, q);
+
+  const Eigen::Matrix3d l = pose_cov.llt().matrixL();
+  const int n = 200000;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d d = l * Eigen::Vector3d(random.Normal(0, 1), random.Normal(0, 1), random.Normal(0, 1));
+    const double r = rho + random.Normal(0, 0.03), b = phi + random.Normal(0, 0.01);
+    const double theta = pose.rotation() + d(2);
+    const Eigen::Vector2d m = pose.translation() + d.head<2>() + r * Eigen::Vector2d(std::cos(b + theta), std::sin(b + theta));
+    mean += m;
+    second += m * m.transpose();
+  }
+  mean /= n;
+  const Eigen::Matrix2d cov = second / n - mean * mean.transpose();
+  EXPECT_LT((mean - e.mean).norm(), 0.005);
+  // Linearisation and sampling error: within 5 % of the largest entry.
+  EXPECT_LT((cov - e.covariance).cwiseAbs().maxCoeff(), 0.05 * e.covariance.cwiseAbs().maxCoeff())
+      << "Monte Carlo\n" << cov << "\nEq. 13\n" << e.covariance;
+}
+
+TEST(LandmarkMapV1, MergesSightingsOfOnePoleAndKeepsNeighboursApart) {
+  std::vector<LandmarkCandidate> candidates;
+  auto add = [&](double x, double y, double t) {
+    LandmarkCandidate c;
+    c.centroid_m = {x, y, 0.8};
+    c.signature_m = 0.1;
+    c.pose.stamp = Time::FromSeconds(t);
+    c.pose.state << 0, 0, 0, 0, 0;
+    c.pose.covariance = TrikePoseEkf::Covariance::Identity() * 0.01;
+    c.sensor_xy = {0, 0};
+    candidates.push_back(c);
+  };
+  add(3.0, 1.0, 1.0);
+  add(3.1, 1.05, 2.0);  // the same pole from the other lidar or the next pass
+  add(6.0, 1.0, 3.0);   // another pole 3 m on
+  LandmarkMapV1Config config;
+  config.correct_half_view_centroid = false;
+  const LandmarkMap map = BuildLandmarkMapV1(candidates, config);
+  ASSERT_EQ(map.size(), 2u);
+  EXPECT_EQ(map[0].observations, 2);
+  EXPECT_NEAR(map[0].position_m.x(), 3.05, 0.03);
+  EXPECT_EQ(map[1].observations, 1);
+  // Fusing two sightings shrinks the covariance.
+  EXPECT_LT(map[0].covariance_m2.trace(), map[1].covariance_m2.trace());
+}
+
+TEST(LandmarkMapV1, HalfViewCorrectionMovesTheCentroidToTheAxis) {
+  LandmarkCandidate c;
+  c.centroid_m = {2.0 - 0.2 * M_PI / 4, 0.0, 1.0};  // the near half of a 0.2 m tree at x = 2
+  c.signature_m = 0.2;
+  c.pose.state << 0, 0, 0, 0, 0;
+  c.pose.covariance = TrikePoseEkf::Covariance::Identity() * 1e-4;
+  c.sensor_xy = {0, 0};
+  const LandmarkMap map = BuildLandmarkMapV1({c}, {});
+  ASSERT_EQ(map.size(), 1u);
+  EXPECT_NEAR(map[0].position_m.x(), 2.0, 1e-9);
+}
+
+TEST(TagAnchors, PicksTheCandidateWhoseOffsetNeighboursShare) {
+  // v1 is shifted by (1.5, -1.0) (a GPS error); each anchor also has a decoy pole nearer to it,
+  // at an offset that differs from corner to corner as neighbouring poles do.
+  const Eigen::Vector2d shift(1.5, -1.0);
+  LandmarkMap v1;
+  std::vector<Anchor> anchors;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector2d pole(40.0 * i, 0.0);
+    Landmark l;
+    l.signature_m = 0.15;  // trees
+    l.id = 2 * i;
+    l.position_m = pole - shift;
+    v1.push_back(l);
+    l.id = 2 * i + 1;
+    l.position_m = pole + Eigen::Vector2d(std::cos(2.0 * i), std::sin(2.0 * i)) * 0.6;
+    v1.push_back(l);
+    Anchor a;
+    a.position_m = pole;
+    a.name = "corner " + std::to_string(i);
+    anchors.push_back(a);
+  }
+  const std::vector<Anchor> tagged = TagAnchors(anchors, v1, {});
+  ASSERT_EQ(tagged.size(), 4u);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(tagged[i].landmark_id, 2 * i) << tagged[i].name;
+}
+
+}  // namespace
+}  // namespace sws::mapping

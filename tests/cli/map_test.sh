@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# sws map build / map eval on a short trike drive in the tiny world: the documented files and
+# JSON keys, the same log gives the same map, and bad input (empty log, a log without the side
+# lidars, an anchor naming an unknown landmark, an unwritable output) gives exit code 2, a
+# message naming what is wrong, and no map folder.
+set -u
+sws="$1"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+
+"$sws" world generate worlds/tiny.yaml --out "$tmp/world" >/dev/null || fail "generate"
+"$sws" sim record --world worlds/tiny.yaml --robot trike --route 1:2 --seed 3 --out "$tmp/trike.swslog" >/dev/null || fail "record trike"
+"$sws" sim record --world worlds/tiny.yaml --robot wheelchair --route 1:2 --seed 3 --out "$tmp/chair.swslog" >/dev/null || fail "record chair"
+
+"$sws" map build "$tmp/trike.swslog" --out "$tmp/map" --anchors "$tmp/world/anchors.yaml" >"$tmp/build.txt" 2>&1 || fail "build: $(cat "$tmp/build.txt")"
+for f in landmarks_v1.geojson landmarks.geojson map.json trajectory.tum trajectory_refined.tum; do
+  test -s "$tmp/map/$f" || fail "map build wrote no $f"
+done
+tail -n 1 "$tmp/build.txt" | grep -q '"speed_vs_real_time"' || fail "build's last line is not its JSON"
+"$sws" map build "$tmp/trike.swslog" --out "$tmp/map2" --anchors "$tmp/world/anchors.yaml" >/dev/null 2>&1 || fail "build again"
+cmp -s "$tmp/map/landmarks.geojson" "$tmp/map2/landmarks.geojson" || fail "same log, different maps"
+
+"$sws" map eval "$tmp/map" --truth "$tmp/world" >"$tmp/eval.txt" 2>&1 || fail "eval: $(cat "$tmp/eval.txt")"
+for key in truth_count matched recall false_positives precision mean_error_m max_error_m by_type route_matches_truth; do
+  tail -n 1 "$tmp/eval.txt" | grep -q "\"$key\"" || fail "eval JSON lacks $key"
+done
+"$sws" map eval "$tmp/map" --truth "$tmp/world" --map v1 | tail -n 1 | grep -q '"map":"v1"' || fail "eval --map v1"
+
+expect_error() {  # name, out dir, pattern, args...
+  local name="$1" out="$2" pattern="$3"
+  shift 3
+  "$sws" "$@" >"$tmp/out" 2>"$tmp/err"
+  local rc=$?
+  [ "$rc" -eq 2 ] || fail "$name: exit code $rc, expected 2"
+  grep -q -- "$pattern" "$tmp/err" || fail "$name: message lacks '$pattern': $(cat "$tmp/err")"
+  if [ -n "$out" ] && [ -e "$out" ] && [ -n "$(ls -A "$out" 2>/dev/null)" ]; then fail "$name: left output in $out"; fi
+}
+: >"$tmp/empty.swslog"
+expect_error "empty log" "$tmp/m1" "empty.swslog" map build "$tmp/empty.swslog" --out "$tmp/m1"
+expect_error "no side lidar" "$tmp/m2" "lidar_left" map build "$tmp/chair.swslog" --out "$tmp/m2"
+cat >"$tmp/bad_anchor.yaml" <<'YAML'
+anchors:
+  - name: "made-up corner"
+    x_m: 1.0
+    y_m: 2.0
+    landmark_id: 99999
+YAML
+expect_error "unknown anchor id" "$tmp/m3" "made-up corner" map build "$tmp/trike.swslog" --out "$tmp/m3" --anchors "$tmp/bad_anchor.yaml"
+printf 'anchors:\n  - name: x\n    sigma_m: 0.3\n' >"$tmp/no_position.yaml"
+expect_error "anchor without position" "$tmp/m4" "x_m and y_m" map build "$tmp/trike.swslog" --out "$tmp/m4" --anchors "$tmp/no_position.yaml"
+expect_error "unwritable output" "" "/proc/sws_map" map build "$tmp/trike.swslog" --out /proc/sws_map
+expect_error "eval of a missing map" "" "no_such_map" map eval "$tmp/no_such_map" --truth "$tmp/world"
+mkdir -p "$tmp/not_a_world"
+expect_error "eval without truth" "" "landmarks.geojson" map eval "$tmp/map" --truth "$tmp/not_a_world"
+
+[ "$failures" -eq 0 ] && echo "ok"
+exit $((failures > 0))
