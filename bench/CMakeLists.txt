@@ -28,3 +28,7 @@ add_executable(car_park_slam_benchmark car_park_slam_benchmark.cc)
 target_link_libraries(car_park_slam_benchmark PRIVATE stack_mapping stack_localization stack_import stack_perception_2d
                       CLI11::CLI11 nlohmann_json::nlohmann_json sws_warnings)
 target_compile_definitions(car_park_slam_benchmark PRIVATE SWS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Euclidean clustering: PCL's k-d tree extraction against the voxel-grid union-find.
+add_executable(clustering_benchmark clustering_benchmark.cc)
+target_link_libraries(clustering_benchmark PRIVATE stack_perception benchmark::benchmark sws_warnings)

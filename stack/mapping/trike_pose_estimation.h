@@ -15,10 +15,12 @@ struct TrikePoseEstimationConfig {
   TrikePoseEkfConfig ekf;
   double initial_position_sigma_m = 3.0;
   double initial_heading_sigma_rad = 0.05;
-  // Multiplies the receiver's reported sigma: under multipath it reports about a third of its
-  // real error (measured on the simulated GPS: 1.9 m reported, 6 m RMS true), and its errors are
-  // correlated over tens of seconds, so 4 fixes a second are far fewer independent ones.
-  double gps_sigma_scale = 10.0;
+  // Multiplies the receiver's reported sigma. Under multipath it reports about a third of its
+  // real error (measured on the simulated GPS: 1.9 m reported, 6 m RMS true), and the errors are
+  // correlated over about 20 s, so 4 fixes a second are about one independent fix per 20 s:
+  // 3 x sqrt(4 Hz x 20 s) = 27, rounded to 30. The GPS then sets where the trajectory starts and
+  // its mean offset; the encoders its shape, and the anchors pin it down.
+  double gps_sigma_scale = 30.0;
   // Attitude updates (Eq. 7-8) at most this often: the device's attitude errors are slow drifts,
   // not white noise, so 100 independent updates a second would make the filter overconfident.
   double attitude_rate_hz = 1.0;
@@ -35,7 +37,7 @@ struct TrikePoseEstimationConfig {
     a("ekf", ekf);
     a("initial_position_sigma_m", initial_position_sigma_m, {0.01, 100.0});
     a("initial_heading_sigma_rad", initial_heading_sigma_rad, {0.001, 3.2});
-    a("gps_sigma_scale", gps_sigma_scale, {0.1, 1000.0});
+    a("gps_sigma_scale", gps_sigma_scale, {0.1, 10000.0});
     a("attitude_rate_hz", attitude_rate_hz, {0.0, 1000.0});
     a("use_imu_yaw", use_imu_yaw);
     a("smooth", smooth);
