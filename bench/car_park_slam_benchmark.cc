@@ -1,12 +1,14 @@
 // Quality benchmark of the EKF SLAM (stack/mapping/ekf_slam.h) on the ACFR Car Park set
 // (../shared/datasets/acfr_car_park/SOURCE.md): no prior map, poles from the geometric scan pole
-// detector (ScanPoleDetectorConfig::CarPark(), no intensity), the Ute's bicycle odometry. The map
+// detector (ScanPoleDetectorConfig::CarPark(): each pole at its nearest return; no intensity),
+// the Ute's bicycle odometry. The map
 // frame is the GPS frame: the laser (where the antenna sits) starts at the first GPS fix, and the
 // heading is the first 2 m of GPS motion corrected by the dead-reckoned motion of the laser over
 // the same interval (which holds the slip angle at the laser). The map is scored against the 15
 // surveyed poles without alignment and after a best-fit rigid alignment.
 //
-//   build/bin/car_park_slam_benchmark [--data DIR]
+//   build/bin/car_park_slam_benchmark [--data DIR] [--detector carpark|strict|confirmed|confirmed-strict]
+//                                     [--push-back M] [--config YAML]
 //
 // Prints a summary and, last, one JSON line; exits 0 with a skip message when the data is absent.
 #include <CLI/CLI.hpp>
@@ -70,6 +72,15 @@ int main(int argc, char** argv) {
   app.add_option("--match-radius", match_radius_m, "a surveyed pole's map landmark is the nearest within this (m)");
   bool circle_fit = false;
   app.add_option("--circle-fit", circle_fit, "centre of clusters of 5+ points from the detector's circle fit");
+  std::string detector_name = "carpark";
+  app.add_option("--detector", detector_name,
+                 "carpark (ScanPoleDetectorConfig::CarPark), strict (CarParkStrict), confirmed / confirmed-strict "
+                 "(ScanPoleConfirmerConfig::CarPark / CarParkStrict over the odometry)")
+      ->check(CLI::IsMember({"carpark", "strict", "confirmed", "confirmed-strict"}));
+  double push_back_m = 0.0;
+  app.add_option("--push-back", push_back_m,
+                 "added to every detection's range (m): 0.03 turns the nearest return into the geometric centre of "
+                 "a 6 cm pole");
   CLI11_PARSE(app, argc, argv);
   if (!std::filesystem::is_directory(data_dir)) {
     std::printf("car_park_slam_benchmark: skipped: no Car Park data at %s\n", data_dir.c_str());
@@ -84,21 +95,35 @@ int main(int argc, char** argv) {
     bicycle_config.encoder_offset_m = ute.encoder_offset_m;
     const sws::localization::BicycleModel bicycle(bicycle_config);  // the reference EKF's 0.7 m/s, 7 deg
     const Rigid2d base_from_laser(ute.laser_a_m, ute.laser_b_m, 0.0);
-    sws::perception::ScanPoleDetectorConfig detector_config = sws::perception::ScanPoleDetectorConfig::CarPark();
-    // A 6 cm pole covers two to eight beams at cm range resolution: a circle fit to a 3 cm arc
-    // of such points is ill-conditioned (its radius runs anywhere up to the 15 cm gate, its centre
-    // with it). Unless --circle-fit, every cluster takes the detector's thin-pole estimate instead:
-    // the mean of the points pushed back along the ray by the poles' 3 cm radius (range + radius).
-    if (!circle_fit) detector_config.min_circle_points = 1000;
+    // The detector's presets place each pole at its nearest return along the cluster's mean
+    // bearing (no circle fit: a 6 cm pole gives two to six points spread over the beam footprint,
+    // not its arc). That point is the pole's face; the benchmark adds nothing to it by default
+    // (--push-back): the surveyed positions agree with the face, and every run here maps the
+    // poles closer to the survey after alignment without the 3 cm (docs/ekf-slam.md, Car Park).
+    // --circle-fit restores the circle fit of clusters of 5+ points.
+    const bool strict = detector_name == "strict" || detector_name == "confirmed-strict";
+    const bool confirmed = detector_name == "confirmed" || detector_name == "confirmed-strict";
+    sws::perception::ScanPoleDetectorConfig detector_config =
+        strict ? sws::perception::ScanPoleDetectorConfig::CarParkStrict() : sws::perception::ScanPoleDetectorConfig::CarPark();
+    sws::perception::ScanPoleConfirmerConfig confirmer_config = strict
+                                                                     ? sws::perception::ScanPoleConfirmerConfig::CarParkStrict()
+                                                                     : sws::perception::ScanPoleConfirmerConfig::CarPark();
+    detector_config.min_circle_points = circle_fit ? 5 : 1000;
+    confirmer_config.detector.min_circle_points = detector_config.min_circle_points;
     const sws::perception::ScanPoleDetector detector(detector_config);
+    sws::perception::ScanPoleConfirmer confirmer(confirmer_config);
 
     sws::mapping::EkfSlamConfig config;
     config.add_unmatched = true;
-    // The reference EKF has 0.10 m; the SICK's ranges are cm-resolution and the thin-pole centre
-    // is the points' mean plus the known radius, so 2 cm (measured: 0.11 m unaligned RMSE with
-    // 0.02, 0.15 with 0.05, 0.20 with 0.10; aligned 0.065 / 0.071 / 0.076).
-    config.sigma_range_m = 0.02;
-    config.sigma_bearing_rad = 0.0175;  // 1 deg
+    // Range: the SICK reads to 1 cm, but in its 0.5 deg mode a scan interleaves two 1 deg sweeps
+    // (about 13 ms apart, 27 ms in all) taken while the Ute moves at up to 3 m/s, so a pole's
+    // neighbouring beams (and its nearest return) come from laser positions some 3-8 cm apart;
+    // the scans are not de-skewed and the laser-odometry sync is unknown: 5 cm. 2 cm (the cm
+    // resolution alone) made the filter overconfident: loop closures jerked the pose by up to
+    // 0.5 m and 0.04 rad in one scan and the whole map turned by 0.03 rad (docs/ekf-slam.md).
+    // Bearing: 0.5 deg beams, about 1 deg footprint, yaw during the sweep: 1 deg (the reference's).
+    config.sigma_range_m = 0.05;
+    config.sigma_bearing_rad = 0.0175;
     config.sigma_signature_m = 0.03;
     config.max_range_m = 30.0;
     config.candidate_min_sightings = 3;
@@ -140,6 +165,7 @@ int main(int argc, char** argv) {
     while (k + 1 < odometry.size() && odometry[k + 1].stamp <= start.stamp) ++k;
     Time now = start.stamp;
     std::vector<std::pair<Time, Rigid2d>> track;
+    Rigid2d odom_from_base;
     const auto advance = [&](Time to) {
       while (now < to && k < odometry.size()) {
         const Time next = k + 1 < odometry.size() ? odometry[k + 1].stamp : to;
@@ -147,6 +173,7 @@ int main(int argc, char** argv) {
         if (end > now) {
           const auto inc = bicycle.Increment(odometry[k].speed_mps, odometry[k].steering_rad, end - now);
           ekf.Predict(inc.previous_from_current, inc.covariance);
+          odom_from_base = odom_from_base * inc.previous_from_current;  // dead reckoning, for the confirmer
           track.push_back({end, ekf.Pose()});
         }
         now = end;
@@ -160,10 +187,15 @@ int main(int argc, char** argv) {
       if (scan.stamp < start.stamp) continue;
       advance(scan.stamp);
       observations.clear();
-      for (const sws::msgs::PoleDetection& d : detector.Detect(scan).detections) {
+      // The confirmer sees the odometry alone (not the filter's pose): detection stays independent
+      // of the SLAM.
+      const sws::msgs::PoleDetections poles =
+          confirmed ? confirmer.Update(scan, odom_from_base * base_from_laser) : detector.Detect(scan);
+      for (const sws::msgs::PoleDetection& d : poles.detections) {
         const bool known = d.radius_m >= 0;
         // An unknown radius: a weightless signature (sigma 10 m) at the poles' 3 cm.
-        observations.push_back({d.range_m, d.bearing_rad, known ? d.radius_m : 0.03, 0.0, 0.0, known ? 0.0 : 10.0});
+        observations.push_back({d.range_m + (known ? 0.0 : push_back_m), d.bearing_rad, known ? d.radius_m : 0.03, 0.0,
+                                0.0, known ? 0.0 : 10.0});
       }
       detections += static_cast<int>(observations.size());
       const auto s = ekf.Update(observations, base_from_laser);
@@ -219,11 +251,13 @@ int main(int argc, char** argv) {
       trajectory.push_back((it->second * base_from_laser.translation() - fix.east_north_m).norm());
     }
 
-    std::printf("Car Park EKF SLAM (no prior map, geometric pole detector, no intensity): %zu scans, %d detections\n",
-                data.scans.size(), detections);
+    std::printf("Car Park EKF SLAM (no prior map, geometric pole detector %s, no intensity): %zu scans, %d detections\n",
+                detector_name.c_str(), data.scans.size(), detections);
     std::printf("  map: %zu landmarks; %zu of %zu surveyed poles mapped within %.1f m; %d other landmarks\n",
                 map.size(), truth.size(), data.poles.size(), match_radius_m, others);
-    std::printf("  pole RMSE without alignment %.3f m; after a best-fit rigid alignment %.3f m\n", Rms(raw), Rms(aligned));
+    std::printf("  pole RMSE without alignment %.3f m; after a best-fit rigid alignment %.3f m (the alignment: %.4f rad, "
+                "%.3f m)\n",
+                Rms(raw), Rms(aligned), truth_from_map.rotation(), truth_from_map.translation().norm());
     std::printf("  laser trajectory vs GPS, no alignment: RMSE %.3f m; run time %.3f s\n", Rms(trajectory), run_s);
     nlohmann::ordered_json out;
     out["benchmark"] = "car_park_ekf_slam";
@@ -236,6 +270,10 @@ int main(int argc, char** argv) {
     out["updates"] = total.updated;
     out["discarded"] = total.discarded;
     out["run_time_s"] = run_s;
+    out["alignment_rotation_rad"] = truth_from_map.rotation();
+    out["alignment_translation_m"] = truth_from_map.translation().norm();
+    out["detector"] = detector_name;
+    out["push_back_m"] = push_back_m;
     out["circle_fit"] = circle_fit;
     out["matching"] = "one-to-one, nearest first, within match radius";
     out["match_radius_m"] = match_radius_m;
