@@ -27,6 +27,7 @@
 #include "stack/common/rigid_transform.h"
 #include "stack/io/import/acfr_car_park.h"
 #include "stack/localization/bicycle_model.h"
+#include "bench/trajectory_scoring.h"
 #include "stack/mapping/ekf_slam.h"
 #include "stack/perception/scan_pole_detector.h"
 
@@ -35,30 +36,8 @@ namespace {
 using sws::Rigid2d;
 using sws::Time;
 
-double Rms(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x * x;
-  return v.empty() ? NAN : std::sqrt(s / v.size());
-}
-
-// Least-squares rigid transform a_from_b minimising sum |a - T b|^2.
-Rigid2d FitRigid(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
-  Eigen::Vector2d ac = Eigen::Vector2d::Zero(), bc = Eigen::Vector2d::Zero();
-  for (size_t i = 0; i < a.size(); ++i) {
-    ac += a[i];
-    bc += b[i];
-  }
-  ac /= a.size();
-  bc /= b.size();
-  double cross = 0, dot = 0;
-  for (size_t i = 0; i < a.size(); ++i) {
-    const Eigen::Vector2d p = b[i] - bc, q = a[i] - ac;
-    cross += p.x() * q.y() - p.y() * q.x();
-    dot += p.dot(q);
-  }
-  const double theta = std::atan2(cross, dot);
-  return Rigid2d(ac - Eigen::Rotation2Dd(theta) * bc, theta);
-}
+using sws::bench::FitRigid;
+using sws::bench::Rms;
 
 }  // namespace
 
@@ -232,7 +211,7 @@ int main(int argc, char** argv) {
       estimate.push_back(map[i].position_m);
     }
     std::vector<double> raw, aligned;
-    const Rigid2d truth_from_map = truth.size() >= 2 ? FitRigid(truth, estimate) : Rigid2d();
+    const Rigid2d truth_from_map = truth.size() >= 2 ? FitRigid(estimate, truth) : Rigid2d();
     for (size_t i = 0; i < truth.size(); ++i) {
       raw.push_back((estimate[i] - truth[i]).norm());
       aligned.push_back((truth_from_map * estimate[i] - truth[i]).norm());

@@ -27,9 +27,16 @@
 #include "stack/common/rigid_transform.h"
 #include "stack/io/import/acfr_victoria_park.h"
 #include "stack/localization/bicycle_model.h"
+#include "bench/trajectory_scoring.h"
 #include "stack/mapping/ekf_slam.h"
 
 namespace {
+
+using sws::bench::FitRigid;
+using sws::bench::FitRigidRobust;
+using sws::bench::Median;
+using sws::bench::Percentile;
+using sws::bench::Rms;
 
 using sws::Rigid2d;
 using sws::Time;
@@ -54,61 +61,6 @@ Rigid2d PoseAt(const std::vector<Stamped>& track, Time t) {
   const double f = span > 0 ? (t - a.t).seconds() / span : 0.0;
   return Rigid2d(a.pose.translation() + f * (b.pose.translation() - a.pose.translation()),
                  a.pose.rotation() + f * sws::AngleDifference(b.pose.rotation(), a.pose.rotation()));
-}
-
-// Weighted least-squares rigid transform gps_from_map minimising sum w |g - T p|^2.
-Rigid2d FitRigid(const std::vector<Eigen::Vector2d>& p, const std::vector<Eigen::Vector2d>& g,
-                 const std::vector<double>& w) {
-  double wsum = 0;
-  Eigen::Vector2d pc = Eigen::Vector2d::Zero(), gc = Eigen::Vector2d::Zero();
-  for (size_t i = 0; i < p.size(); ++i) {
-    wsum += w[i];
-    pc += w[i] * p[i];
-    gc += w[i] * g[i];
-  }
-  pc /= wsum;
-  gc /= wsum;
-  double sxx = 0, sxy = 0;  // sum w (p x g) and w (p . g) of the centred points
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Eigen::Vector2d a = p[i] - pc, b = g[i] - gc;
-    sxx += w[i] * (a.x() * b.y() - a.y() * b.x());
-    sxy += w[i] * a.dot(b);
-  }
-  const double theta = std::atan2(sxx, sxy);
-  return Rigid2d(gc - Eigen::Rotation2Dd(theta) * pc, theta);
-}
-
-// Huber IRLS rigid alignment (delta in metres), started from least squares.
-Rigid2d FitRigidRobust(const std::vector<Eigen::Vector2d>& p, const std::vector<Eigen::Vector2d>& g, double delta) {
-  std::vector<double> w(p.size(), 1.0);
-  Rigid2d t = FitRigid(p, g, w);
-  for (int iteration = 0; iteration < 30; ++iteration) {
-    for (size_t i = 0; i < p.size(); ++i) {
-      const double r = (g[i] - t * p[i]).norm();
-      w[i] = r <= delta ? 1.0 : delta / r;
-    }
-    t = FitRigid(p, g, w);
-  }
-  return t;
-}
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5))];
-}
-
-double Rms(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x * x;
-  return v.empty() ? NAN : std::sqrt(s / v.size());
 }
 
 // The jump filter: a fix is kept when it agrees, within `threshold_m`, with dead reckoning
