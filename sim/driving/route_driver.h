@@ -1,7 +1,9 @@
 // The person at the controls: follows a path (the loop, or a route between two destinations) from
 // ground-truth pose, as the rider pedalling the trike (section 4) or the person driving the chair
 // by hand (section 6.2) does: pure pursuit with a look-ahead, a cruise speed that wanders slowly
-// around its mean, slowing for corners, and a small, slowly varying lateral offset.
+// around its mean, slowing for corners and for tight turns, and a small, slowly varying lateral
+// offset. When it makes no progress for a while (wedged against something, or waiting for a person
+// who does not move) it backs up and tries again, each time allowing itself a wider berth.
 #pragma once
 
 #include <Eigen/Core>
@@ -26,6 +28,11 @@ struct RouteDriverConfig {
   double lookahead_m = 1.6;
   double clearance_m = 0.15;           // kept between the robot's side and what it passes
   double max_dodge_m = 0.7;            // furthest the driver moves off the path to pass something
+  double max_lateral_accel_mps2 = 0.4; // speed limit in turns: v^2 * curvature (a trike tips easily)
+  double stuck_after_s = 15.0;         // no progress for this long starts a recovery
+  double back_up_s = 3.0;              // a recovery first backs up this long (unless waiting for a person)
+  double back_up_speed_mps = 0.3;
+  double wide_dodge_m = 1.0;           // furthest off the path when recovering (within the sidewalk)
 
   template <class A>
   void Visit(A& a) {
@@ -38,6 +45,11 @@ struct RouteDriverConfig {
     a("lookahead_m", lookahead_m, {0.3, 10.0});
     a("clearance_m", clearance_m, {0.0, 2.0});
     a("max_dodge_m", max_dodge_m, {0.0, 3.0});
+    a("max_lateral_accel_mps2", max_lateral_accel_mps2, {0.05, 5.0});
+    a("stuck_after_s", stuck_after_s, {1.0, 600.0});
+    a("back_up_s", back_up_s, {0.0, 30.0});
+    a("back_up_speed_mps", back_up_speed_mps, {0.05, 1.0});
+    a("wide_dodge_m", wide_dodge_m, {0.0, 3.0});
   }
 };
 
@@ -60,7 +72,11 @@ DrivePath DestinationPath(const worlds::World& world, const std::string& from, c
 
 // The driver sees what a person would: the poles, benches and bikes on the sidewalk and the
 // pedestrians where they are now, and steers around them within max_dodge_m of the path, or waits
-// for a pedestrian to clear. Without a world it only follows the path.
+// for a pedestrian to clear. Without a world it only follows the path. Progress is watched: after
+// stuck_after_s without any, the driver backs up (when not waiting for a person) and raises its
+// recovery level, which widens the berth it may take (wide_dodge_m), shrinks the clearance it
+// insists on, and finally lets it squeeze past a person who does not move instead of waiting; the
+// level drops back once the driver is well past the place.
 class RouteDriver {
  public:
   RouteDriver(DrivePath path, const RouteDriverConfig& config, RandomStream random, const worlds::World* world = nullptr,
@@ -72,12 +88,21 @@ class RouteDriver {
   double progress_m() const { return s_; }      // arc length driven along the path (all laps)
   double total_m() const { return total_; }
   double cross_track_m() const { return cross_track_; }  // distance from the path at the last call
+  int recoveries() const { return recoveries_; }           // times progress stalled and was recovered
+  int recovery_level() const { return level_; }            // 0 normal, up to kMaxLevel
+  bool waiting() const { return waiting_; }                // stopped for a pedestrian at the last call
+
+  static constexpr int kMaxLevel = 3;
 
  private:
   double Curvature(double s) const;  // heading change per metre around s
-  // The sideways offset from the path, nearest `wanted`, that passes everything ahead with
-  // clearance; sets *wait when only a pedestrian blocks every offset.
-  double ClearOffset(const Eigen::Vector2d& xy, double t_s, double wanted, bool* wait) const;
+  // The sideways offset from the path that passes everything ahead with clearance, nearest
+  // `wanted` and, less strongly, `current` (so a dodge holds its side); sets *wait when only a
+  // pedestrian blocks every offset.
+  double ClearOffset(const Eigen::Vector2d& xy, double t_s, double wanted, double current, bool* wait) const;
+  // The path's unit normal (to the left), from a tangent smoothed over +-1 m so that offset paths
+  // round the path's corners.
+  Eigen::Vector2d SmoothNormal(double s) const;
 
   DrivePath path_;
   RouteDriverConfig config_;
@@ -90,8 +115,16 @@ class RouteDriver {
   double cross_track_ = 0.0;
   double dodge_ = 0.0;  // current sideways offset added to the wander
   bool done_ = false;
+  bool waiting_ = false;
+  // Progress watch and recovery.
+  double mark_s_ = 0.0, mark_t_ = 0.0;  // the last time progress was made, and where
+  double back_up_until_ = -1.0;         // backing up until this time
+  int level_ = 0;
+  double level_s_ = 0.0;                // where the level was last raised
+  int recoveries_ = 0;
   const worlds::World* world_ = nullptr;
   double half_width_ = 0.35;
+  double room_ = 1e9;  // from the path to the sidewalk's edge on either side
   std::vector<worlds::FootprintCircle> obstacles_;
 };
 
