@@ -37,6 +37,6 @@ Pictures:      $out/lehigh_loop_top.png  (map: poles by type, route, stops, dest
 Run log:       $out/wheelchair_9_to_7.swslog  (SQLite; docs/log-format.md; sws log info)
 Clip:          $out/wheelchair_9_to_7.mp4  (chase camera, lidar hits in red)
 Map:           $out/map/  (landmarks_v1.geojson, landmarks.geojson = v2, map.json, trajectories;
-               docs/map-files.md). The v1 map sits where the simulated GPS put the trike (metres
-               off under multipath); refining it to the paper's accuracy is work in progress.
+               docs/map-files.md). v1: side lidars on GPS + encoder poses pinned by the anchors;
+               v2: EKF SLAM on the rear lidar. Open both in QGIS over lehigh_loop/landmarks.geojson.
 MSG
