@@ -100,8 +100,7 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const 
     std::vector<int> above_scan;
     above.reserve(points.size());
     for (size_t i = 0; i < points.size(); ++i) {
-      const double h = plane ? plane->HeightOf(points[i]) : config.ground.min_height_m;
-      if (h >= config.ground.min_height_m && h <= config.ground.max_height_m) {
+      if (perception::AboveGround(plane, points[i], config.ground)) {
         above.push_back(points[i]);
         above_scan.push_back(scan_of[i]);
       }

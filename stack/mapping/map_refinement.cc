@@ -6,7 +6,6 @@
 #include <map>
 
 #include "stack/common/angle.h"
-#include "stack/mapping/anchors_file.h"
 #include "stack/msgs/laser_scan.h"
 #include "stack/msgs/wheel_ticks.h"
 
@@ -65,7 +64,6 @@ MapRefinementResult RefineMap(const io::LogReader& log, const TrikeGeometry& geo
                               const MapRefinementConfig& config, const TrikeStreams& streams, bool trace) {
   MapRefinementResult r;
   r.anchors = static_cast<int>(anchors.size());
-  CheckAnchorIds(anchors, v1, "anchors");
   const std::vector<Anchor> tagged = TagAnchors(anchors, v1, config);
   r.anchors_tagged = static_cast<int>(tagged.size());
 

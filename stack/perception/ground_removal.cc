@@ -53,16 +53,19 @@ std::optional<GroundPlane> FitGroundPlane(const Points3& points, const GroundRem
   return plane;
 }
 
+bool AboveGround(const std::optional<GroundPlane>& plane, const Eigen::Vector3f& p, const GroundRemovalConfig& config) {
+  if (!plane) return true;
+  const double h = plane->HeightOf(p);
+  return h >= config.min_height_m && h <= config.max_height_m;
+}
+
 Points3 RemoveGround(const Points3& points, const GroundRemovalConfig& config, std::optional<GroundPlane>* plane_out) {
   const std::optional<GroundPlane> plane = FitGroundPlane(points, config);
   if (plane_out) *plane_out = plane;
-  if (!plane) return points;
   Points3 kept;
   kept.reserve(points.size());
-  for (const Eigen::Vector3f& p : points) {
-    const double h = plane->HeightOf(p);
-    if (h >= config.min_height_m && h <= config.max_height_m) kept.push_back(p);
-  }
+  for (const Eigen::Vector3f& p : points)
+    if (AboveGround(plane, p, config)) kept.push_back(p);
   return kept;
 }
 

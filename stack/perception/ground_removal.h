@@ -37,6 +37,10 @@ struct GroundPlane {
 // SACSegmentation with its fixed seed: the same points give the same plane.
 std::optional<GroundPlane> FitGroundPlane(const Points3& points, const GroundRemovalConfig& config);
 
+// True for a point between min_height_m and max_height_m above the plane (every point when there
+// is no plane).
+bool AboveGround(const std::optional<GroundPlane>& plane, const Eigen::Vector3f& p, const GroundRemovalConfig& config);
+
 // The points between min_height_m and max_height_m above the plane (the street below a curb
 // goes too); all points when there is no plane.
 Points3 RemoveGround(const Points3& points, const GroundRemovalConfig& config, std::optional<GroundPlane>* plane = nullptr);
