@@ -32,3 +32,8 @@ target_compile_definitions(car_park_slam_benchmark PRIVATE SWS_SOURCE_DIR="${PRO
 # Euclidean clustering: PCL's k-d tree extraction against the voxel-grid union-find.
 add_executable(clustering_benchmark clustering_benchmark.cc)
 target_link_libraries(clustering_benchmark PRIVATE stack_perception benchmark::benchmark sws_warnings)
+
+# Rear-lidar pole detections on a simulated trike log against the world's true poles
+# (bench/rear_pole_detection_benchmark.cc): the refinement's input biases.
+add_executable(rear_pole_detection_benchmark rear_pole_detection_benchmark.cc)
+target_link_libraries(rear_pole_detection_benchmark PRIVATE stack_mapping CLI11::CLI11 nlohmann_json::nlohmann_json sws_warnings)

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "apps/sws/commands.h"
 #include "apps/sws/progress_bar.h"
@@ -13,9 +14,12 @@
 #include "stack/common/error.h"
 #include "stack/io/output_files.h"
 #include "stack/mapping/anchors_file.h"
+#include "stack/mapping/annotations_file.h"
 #include "stack/mapping/map_builder.h"
 #include "stack/mapping/map_evaluation.h"
 #include "stack/mapping/map_files.h"
+#include "stack/mapping/route_evaluation.h"
+#include "stack/mapping/route_files.h"
 
 namespace sws::app {
 
@@ -31,6 +35,20 @@ struct BuildOptions {
 };
 
 double Round(double v, double step = 1e-4) { return std::round(v / step) * step; }
+
+// Per tagged anchor: its name, the landmark it tags, its map position and the v2 landmark's
+// distance from it (m), so a wrong tag or a bad click shows.
+io::Json TaggedAnchorsJson(const mapping::MapBuildResult& r) {
+  io::Json out = io::Json::array();
+  for (const mapping::Anchor& a : r.tagged_anchors) {
+    io::Json j = {{"name", a.name}, {"landmark_id", a.landmark_id}, {"x_m", Round(a.position_m.x(), 1e-3)},
+                  {"y_m", Round(a.position_m.y(), 1e-3)}};
+    for (const mapping::Landmark& l : r.v2)
+      if (l.id == a.landmark_id) j["v2_distance_m"] = Round((l.position_m - a.position_m).norm(), 1e-3);
+    out.push_back(j);
+  }
+  return out;
+}
 
 // The pose track in the TUM format (t x y z qx qy qz qw per line), every 10th sample.
 std::string TumTrajectory(const mapping::PoseTrack& track) {
@@ -53,13 +71,15 @@ void RunBuild(const BuildOptions& o) {
   const MapFrame frame(mapping::ReadTrikeGeometry(log).origin);  // checks the log before any work
   std::vector<mapping::Anchor> anchors;
   if (!o.anchors_file.empty()) anchors = mapping::LoadAnchors(o.anchors_file, frame);
+  mapping::RouteAnnotations annotations;
+  if (!o.annotations_file.empty()) annotations = mapping::LoadRouteAnnotations(o.annotations_file, frame);
   io::OutputDirectory out(o.out_dir);  // nothing appears in DIR unless every file is written
   mapping::MapBuildResult r;
   std::vector<mapping::ClusterTrace> trace;
   {
     ProgressBar bar("map build", "%");
     r = mapping::BuildMap(log, config, anchors, [&](const std::string&, double f) { bar.Update(100 * f, 100); },
-                          o.trace ? &trace : nullptr);
+                          o.trace ? &trace : nullptr, annotations);
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -69,6 +89,7 @@ void RunBuild(const BuildOptions& o) {
   io::Json segmentation = {{"scans", s.scans},          {"windows", s.windows},
                            {"points", s.points},        {"clusters", s.clusters},
                            {"verdicts", s.verdicts},    {"edge_rejected", s.edge_rejected},
+                           {"wall_rejected", s.wall_rejected},
                            {"duplicates", s.duplicates}, {"candidates", r.candidates.size()},
                            {"stage_s", {{"register", Round(s.register_s, 1e-3)},
                                         {"ground", Round(s.ground_s, 1e-3)},
@@ -90,6 +111,7 @@ void RunBuild(const BuildOptions& o) {
                       {"landmarks_v2", r.v2.size()},
                       {"refinement", r.refinement},
                       {"anchors", anchors.size()},
+                      {"tagged_anchors", TaggedAnchorsJson(r)},
                       {"refinement_stats", {{"rear_scans", r.refined.scans},
                                             {"detections", r.refined.detections},
                                             {"ground_rejected", r.refined.ground_rejected},
@@ -101,19 +123,35 @@ void RunBuild(const BuildOptions& o) {
                                             {"anchors_tagged", r.refined.anchors_tagged},
                                             {"refined", r.refined.refined},
                                             {"unrefined", r.refined.unrefined}}},
+                      {"smoothing_stats", {{"keyframes", r.smoothing.keyframes},
+                                           {"gps_fixes", r.smoothing.gps_fixes},
+                                           {"side_observations", r.smoothing.side_observations},
+                                           {"rear_observations", r.smoothing.rear_observations},
+                                           {"rear_unassociated", r.smoothing.rear_unassociated},
+                                           {"anchor_priors", r.smoothing.anchor_priors},
+                                           {"merged", r.smoothing.merged},
+                                           {"unconfirmed", r.smoothing.unconfirmed},
+                                           {"iterations", r.smoothing.iterations},
+                                           {"initial_cost", r.smoothing.initial_cost},
+                                           {"final_cost", r.smoothing.final_cost}}},
                       {"segmentation", segmentation},
                       {"stage_s", stages},
                       {"wall_s", Round(wall_s, 1e-3)},
                       {"speed_vs_real_time", Round(r.log_duration_s / std::max(wall_s, 1e-9), 1e-2)},
                       {"config", JsonArchive::ToJson(config)}};
+  summary["route"] = mapping::RouteSummaryJson(r.route);
+  summary["route"]["annotations"] = o.annotations_file;
   out.Add("landmarks_v1.geojson", mapping::LandmarkMapGeoJson(frame, r.v1, "landmark_map_v1").dump(1) + "\n");
   out.Add("landmarks.geojson", mapping::LandmarkMapGeoJson(frame, r.v2, "landmark_map_v2").dump(1) + "\n");
+  out.Add("route.geojson", mapping::RouteGeoJson(frame, r.route).dump(1) + "\n");
   out.Add("map.json", summary.dump(2) + "\n");
   out.Add("trajectory.tum", TumTrajectory(r.poses.track));
   {
-    std::string refined = "# timestamp_s x_m y_m z_m qx qy qz qw (EKF-SLAM refined map_from_base, planar)\n";
-    for (size_t i = 0; i < r.refined.trajectory.size(); i += 8) {
-      const mapping::RefinedPose& p = r.refined.trajectory[i];
+    std::string refined = "# timestamp_s x_m y_m z_m qx qy qz qw (refined map_from_base, planar, " + r.refinement + ", <= 4 Hz)\n";
+    std::optional<Time> last;
+    for (const mapping::RefinedPose& p : r.refined.trajectory) {
+      if (last && (p.stamp - *last).seconds() < 0.249) continue;
+      last = p.stamp;
       const double h = p.map_from_base.rotation() / 2;
       refined += fmt::format("{:.6f} {:.4f} {:.4f} 0 0 0 {:.6f} {:.6f}\n", p.stamp.seconds(), p.map_from_base.translation().x(),
                              p.map_from_base.translation().y(), std::sin(h), std::cos(h));
@@ -146,9 +184,14 @@ void RunBuild(const BuildOptions& o) {
   std::printf("  %d windows, %d clusters, %zu candidates (edge-rejected %d, duplicates %d)\n", s.windows, s.clusters,
               r.candidates.size(), s.edge_rejected, s.duplicates);
   std::printf("  landmarks: v1 %zu, v2 %zu (refinement: %s)\n", r.v1.size(), r.v2.size(), r.refinement.c_str());
+  std::printf("  route: %zu nodes, %zu edges, %zu crossings (%d suggested, %d removed, %d annotated), %s\n",
+              r.route.nodes.size(), r.route.edges.size(), r.route.crossings.size(), r.route.suggested_crossings,
+              r.route.removed_crossings, r.route.annotated_crossings, r.route.closed_loop ? "closed loop" : "open");
   std::printf("  %.1f s wall, %.1fx real time\n", wall_s, r.log_duration_s / std::max(wall_s, 1e-9));
   io::Json last = {{"landmarks_v1", r.v1.size()}, {"landmarks_v2", r.v2.size()}, {"wall_s", Round(wall_s, 1e-3)},
                    {"speed_vs_real_time", Round(r.log_duration_s / std::max(wall_s, 1e-9), 1e-2)}, {"stage_s", stages}};
+  last["route_nodes"] = r.route.nodes.size();
+  last["route_edges"] = r.route.edges.size();
   std::printf("%s\n", last.dump().c_str());
 }
 
@@ -157,6 +200,7 @@ struct EvalOptions {
   std::string truth_dir;
   std::string version = "v2";
   double match_radius_m = 0.5;
+  double route_tolerance_m = 1.0;
 };
 
 void RunEval(const EvalOptions& o) {
@@ -168,7 +212,21 @@ void RunEval(const EvalOptions& o) {
   const mapping::LandmarkScore score = mapping::ScoreLandmarks(map.landmarks, truth, o.match_radius_m);
   io::Json j = mapping::ToJson(score);
   j["map"] = o.version;
-  j["route_matches_truth"] = false;  // set by the route comparison once route.geojson is written
+  // The route network against the world's; false (with the reason) when either file is absent.
+  const std::filesystem::path route_file = dir / "route.geojson", truth_route = std::filesystem::path(o.truth_dir) / "route.geojson";
+  std::optional<mapping::RouteScore> route;
+  if (!std::filesystem::exists(route_file)) {
+    j["route"] = {{"error", route_file.string() + " is missing"}};
+  } else if (!std::filesystem::exists(truth_route)) {
+    j["route"] = {{"error", truth_route.string() + " is missing"}};
+  } else {
+    mapping::RouteScoreConfig route_config;
+    route_config.distance_tolerance_m = o.route_tolerance_m;
+    route = mapping::ScoreRoute(mapping::ReadRouteGeoJson(route_file).route, mapping::ReadRouteGeoJson(truth_route).route,
+                                route_config);
+    j["route"] = mapping::ToJson(*route);
+  }
+  j["route_matches_truth"] = route && route->matches_truth;
 
   std::printf("map %s (%s, %zu landmarks) against %s (%d poles)\n", o.map_dir.c_str(), o.version.c_str(),
               map.landmarks.size(), o.truth_dir.c_str(), score.truth_count);
@@ -177,6 +235,16 @@ void RunEval(const EvalOptions& o) {
   std::printf("  error: mean %.3f m, median %.3f m, max %.3f m\n", score.mean_error_m, score.median_error_m,
               score.max_error_m);
   std::printf("  paper (Sect. 6.1): 186 of 187 found, 32 false positives removed by hand, mean error 0.66 m (max 1.15)\n");
+  if (route) {
+    std::printf("  route: %d nodes, %d edges vs truth %d, %d; Hausdorff %.2f m; crossings %d of %d found (%d extra, worst end %.2f m); length %.1f vs %.1f m\n",
+                route->nodes, route->edges, route->truth_nodes, route->truth_edges, route->hausdorff_m, route->crossings_found,
+                route->truth_crossings, route->crossings_extra, route->crossing_max_error_m, route->length_m, route->truth_length_m);
+    std::string verdict = route->matches_truth ? "yes" : "no:";
+    for (const std::string& f : route->failures) verdict += " " + f + ";";
+    std::printf("  route matches truth (within %.2f m): %s\n", o.route_tolerance_m, verdict.c_str());
+  } else {
+    std::printf("  route: %s\n", j["route"]["error"].get<std::string>().c_str());
+  }
   std::printf("%s\n", j.dump().c_str());
 }
 
@@ -192,7 +260,7 @@ void AddMapCommand(CLI::App& app) {
   b->add_option("log", build->log_file, "Trike log (.swslog) from `sws sim record --robot trike` or an import")->required();
   b->add_option("--out", build->out_dir, "Output folder (created if missing; written only when complete)")->required();
   b->add_option("--anchors", build->anchors_file, "Anchors YAML (satellite-tagged landmarks), e.g. WORLDDIR/anchors.yaml");
-  b->add_option("--annotations", build->annotations_file, "Route annotations YAML (stop conditions, speed limits)");
+  b->add_option("--annotations", build->annotations_file, "Route annotations YAML: crossings to add, redefine or remove; speed limits, stops, closures (docs/map-files.md)");
   b->add_option("--config", build->config_file, "Mapping parameters YAML (MapBuildConfig; defaults otherwise)");
   b->add_flag("--trace", build->trace, "Also write clusters.geojson: every cluster of every window with its gate verdict");
   b->callback([build] { RunBuild(*build); });
@@ -200,11 +268,15 @@ void AddMapCommand(CLI::App& app) {
   auto eval = std::make_shared<EvalOptions>();
   CLI::App* e = map->add_subcommand("eval", "Score MAPDIR against a world's ground truth; last line is JSON");
   e->add_option("map_dir", eval->map_dir, "Output folder of `sws map build`")->required();
-  e->add_option("--truth", eval->truth_dir, "Output folder of `sws world generate` (landmarks.geojson)")->required();
+  e->add_option("--truth", eval->truth_dir, "Output folder of `sws world generate` (landmarks.geojson, route.geojson)")->required();
   e->add_option("--map", eval->version, "Which map to score")->check(CLI::IsMember({"v1", "v2"}))->default_val("v2");
   e->add_option("--match-radius", eval->match_radius_m, "A landmark matches a pole within this distance (m)")
       ->check(CLI::Range(0.01, 10.0))
       ->default_val(0.5);
+  e->add_option("--route-tolerance", eval->route_tolerance_m,
+                "The route matches the truth within this distance: geometry and crossing ends (m)")
+      ->check(CLI::Range(0.01, 100.0))
+      ->default_val(1.0);
   e->callback([eval] { RunEval(*eval); });
 }
 

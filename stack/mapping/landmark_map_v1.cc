@@ -20,6 +20,15 @@ LandmarkEstimate LandmarkFromRangeBearing(const Rigid2d& pose, const Eigen::Matr
   return out;
 }
 
+Eigen::Vector2d CandidateCentre(const LandmarkCandidate& c, bool correct_half_view_centroid) {
+  Eigen::Vector2d centre = c.centroid_m.head<2>();
+  if (correct_half_view_centroid) {
+    const Eigen::Vector2d sight = centre - c.sensor_xy;
+    if (sight.norm() > 1e-6) centre += sight.normalized() * (M_PI / 4.0) * c.signature_m;
+  }
+  return centre;
+}
+
 LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& input, const LandmarkMapV1Config& config,
                                std::vector<std::vector<int>>* members) {
   if (members) members->clear();
@@ -33,11 +42,7 @@ LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& input, cons
   LandmarkMap map;
   std::vector<double> weight;  // observations folded into each landmark's mean
   for (const LandmarkCandidate* c : candidates) {
-    Eigen::Vector2d centre = c->centroid_m.head<2>();
-    if (config.correct_half_view_centroid) {
-      const Eigen::Vector2d sight = centre - c->sensor_xy;
-      if (sight.norm() > 1e-6) centre += sight.normalized() * (M_PI / 4.0) * c->signature_m;
-    }
+    const Eigen::Vector2d centre = CandidateCentre(*c, config.correct_half_view_centroid);
     const Rigid2d pose = c->pose.MapFromBase2d();
     const Eigen::Vector2d local = pose.inverse() * centre;
     const double rho = local.norm(), phi = std::atan2(local.y(), local.x());

@@ -38,6 +38,10 @@ struct LandmarkEstimate {
 LandmarkEstimate LandmarkFromRangeBearing(const Rigid2d& pose, const Eigen::Matrix3d& pose_covariance, double rho,
                                           double phi, const Eigen::Matrix2d& q);
 
+// The pole's axis in the map frame (xy) from a candidate's centroid: with the half-view
+// correction, moved pi/4 of its radius away from the lidar along the line of sight.
+Eigen::Vector2d CandidateCentre(const LandmarkCandidate& c, bool correct_half_view_centroid);
+
 // M_v1 (Eq. 14) from the candidates of all side lidars; ids count from 0 in time order.
 // members, when given, receives per landmark the indices of the candidates fused into it.
 LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& candidates, const LandmarkMapV1Config& config,

@@ -17,6 +17,7 @@ void SegmentationStats::Add(const SegmentationStats& o) {
   clusters += o.clusters;
   for (const auto& [k, v] : o.verdicts) verdicts[k] += v;
   edge_rejected += o.edge_rejected;
+  wall_rejected += o.wall_rejected;
   duplicates += o.duplicates;
   register_s += o.register_s;
   ground_s += o.ground_s;
@@ -131,6 +132,27 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const 
     stats.cluster_s += Since(t0);
     t0 = Clock::now();
     stats.clusters += static_cast<int>(clusters.size());
+    // Walls: clusters at least wall_min_extent_m long over the ground and wall_min_height_m tall
+    // (facades, seen through glass between the mullions that occlude them in pieces).
+    std::vector<const WindowCluster*> walls;
+    for (const WindowCluster& w : clusters) {
+      Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e30f), hi = Eigen::Vector3f::Constant(-1e30f);
+      for (int i : w.indices) {
+        lo = lo.cwiseMin(above[i]);
+        hi = hi.cwiseMax(above[i]);
+      }
+      if ((hi - lo).head<2>().norm() >= config.wall_min_extent_m && hi.z() - lo.z() >= config.wall_min_height_m) walls.push_back(&w);
+    }
+    // Whether a wall has a point within wall_clearance_m of xy (a mullion in front of its glass).
+    const auto against_wall = [&](const WindowCluster& self, const Eigen::Vector2d& xy) {
+      const float r2 = static_cast<float>(config.wall_clearance_m * config.wall_clearance_m);
+      for (const WindowCluster* w : walls) {
+        if (w == &self) continue;
+        for (int i : w->indices)
+          if ((above[i].head<2>() - xy.cast<float>()).squaredNorm() < r2) return true;
+      }
+      return false;
+    };
     const int last_scan = static_cast<int>(scans.size()) - 1;
     for (WindowCluster& w : clusters) {
       std::sort(w.indices.begin(), w.indices.end());
@@ -147,12 +169,20 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const 
       const perception::ClusterShape shape = perception::DescribeCluster(above, w.indices, sensor_xy);
       const perception::GateVerdict verdict = perception::CheckPoleGates(shape, config.gates);
       const bool at_edge = w.first_scan < config.edge_scans || w.last_scan > last_scan - config.edge_scans;
+      const bool at_wall = config.reject_at_wall && verdict == perception::GateVerdict::kPole && !at_edge &&
+                           against_wall(w, shape.centroid.head<2>());
       if (stats.trace && shape.height_m > 0.3)
         stats.trace->push_back({shape.centroid, stream, window_index,
-                                at_edge && config.reject_window_edges ? "window_edge" : std::string(perception::GateVerdictName(verdict)),
+                                at_edge && config.reject_window_edges ? "window_edge"
+                                : at_wall                             ? "at_wall"
+                                                                      : std::string(perception::GateVerdictName(verdict)),
                                 shape});
       if (config.reject_window_edges && at_edge) {
         if (verdict == perception::GateVerdict::kPole) ++stats.edge_rejected;
+        continue;
+      }
+      if (at_wall) {
+        ++stats.wall_rejected;
         continue;
       }
       ++stats.verdicts[std::string(perception::GateVerdictName(verdict))];

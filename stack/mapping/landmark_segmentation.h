@@ -35,6 +35,14 @@ struct LandmarkSegmentationConfig {
   bool reject_window_edges = true;
   int edge_scans = 3;                 // a cluster with points in this many scans at either end is at the edge
   double duplicate_radius_m = 0.35;   // candidates this close from one sensor are one landmark
+  // A pole-shaped cluster with a wall (a cluster at least wall_min_extent_m long over the ground
+  // and wall_min_height_m tall) within wall_clearance_m of its centroid is part of the building:
+  // a mullion of a glass front, a door frame (the paper's window-support false positives).
+  // Street poles stand near the curb, metres from the facades.
+  bool reject_at_wall = true;
+  double wall_clearance_m = 0.7;
+  double wall_min_extent_m = 1.0;
+  double wall_min_height_m = 1.2;
   bool voxel_clustering = true;       // false: PCL's EuclideanClusterExtraction (same clusters)
 
   template <class A>
@@ -49,6 +57,10 @@ struct LandmarkSegmentationConfig {
     a("reject_window_edges", reject_window_edges);
     a("edge_scans", edge_scans, {0, 1000});
     a("duplicate_radius_m", duplicate_radius_m, {0.0, 5.0});
+    a("reject_at_wall", reject_at_wall);
+    a("wall_clearance_m", wall_clearance_m, {0.0, 10.0});
+    a("wall_min_extent_m", wall_min_extent_m, {0.0, 100.0});
+    a("wall_min_height_m", wall_min_height_m, {0.0, 100.0});
     a("voxel_clustering", voxel_clustering);
   }
 };
@@ -79,6 +91,7 @@ struct SegmentationStats {
   int clusters = 0;             // after merging
   std::map<std::string, int> verdicts;  // gate verdicts of clusters not at a window edge
   int edge_rejected = 0;        // pole-like clusters touching a window edge
+  int wall_rejected = 0;        // pole-like clusters against a wall
   int duplicates = 0;           // candidates dropped as seen in an overlapping window
   double register_s = 0, ground_s = 0, cluster_s = 0, gates_s = 0;  // wall time per stage
   std::vector<ClusterTrace>* trace = nullptr;  // when set, every cluster is recorded

@@ -13,10 +13,28 @@ namespace sws::mapping {
 namespace {
 using Clock = std::chrono::steady_clock;
 double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The route's trajectory: the refinement's xy and heading at each of its poses, with z, pitch
+// and roll from the pose track at the same instants (the refinement is planar).
+PoseTrack RouteTrack(const MapBuildResult& r, const RouteGenerationConfig& config) {
+  if (config.trajectory == "poses" || r.refined.trajectory.empty()) return r.poses.track;
+  std::vector<PoseSample> samples;
+  samples.reserve(r.refined.trajectory.size());
+  for (const RefinedPose& p : r.refined.trajectory) {
+    PoseSample s = r.poses.track.At(p.stamp);
+    s.stamp = p.stamp;
+    s.state(0) = p.map_from_base.translation().x();
+    s.state(1) = p.map_from_base.translation().y();
+    s.state(3) = p.map_from_base.rotation();
+    samples.push_back(s);
+  }
+  return PoseTrack(std::move(samples));
+}
 }  // namespace
 
 MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, const std::vector<Anchor>& anchors,
-                        const MapBuildProgress& progress, std::vector<ClusterTrace>* trace) {
+                        const MapBuildProgress& progress, std::vector<ClusterTrace>* trace,
+                        const RouteAnnotations& annotations) {
   const TrikeStreams streams;
   MapBuildResult r;
   r.log_duration_s = log.duration().seconds();
@@ -28,21 +46,7 @@ MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, 
   report("poses", 0.0);
   r.geometry = ReadTrikeGeometry(log, streams);
   r.poses = EstimateTrikePoses(log, r.geometry, config.poses, streams);
-  if (config.pose_source == "ground_truth") {
-    if (!log.FindStream(streams.ground_truth))
-      throw InputError(log.path().string() + ": pose_source ground_truth, but the log has no '" + streams.ground_truth + "' stream");
-    std::vector<PoseSample> samples;
-    for (const msgs::PoseStamped& p : log.Read<msgs::PoseStamped>(streams.ground_truth)) {
-      PoseSample s;
-      s.stamp = p.stamp;
-      const Eigen::Vector2d yaw_pitch = YawPitch(p.parent_from_child.rotation());
-      s.state << p.parent_from_child.translation(), yaw_pitch(0), yaw_pitch(1);
-      s.covariance = TrikePoseEkf::Covariance::Identity() * 1e-6;
-      s.roll_rad = Roll(p.parent_from_child.rotation());
-      samples.push_back(s);
-    }
-    r.poses.track = PoseTrack(std::move(samples));
-  }
+  if (config.pose_source == "ground_truth") r.poses.track = GroundTruthPoseTrack(log, streams);
   r.stage_s["poses"] = Since(t0);
 
   std::vector<msgs::PoseStamped> truth;
@@ -106,9 +110,23 @@ MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, 
   r.stage_s["map_v1"] = Since(t0);
   report("refinement", 0.92);
   t0 = Clock::now();
-  r.refined = RefineMap(log, r.geometry, r.poses.track, r.v1, anchors, config.refinement, streams, trace != nullptr);
+  if (config.refinement_method == "smoother") {
+    RearDetectionStats rear_stats;
+    const std::vector<RearScan> rear = DetectRearPoles(log, r.geometry, r.poses.track, config.refinement, streams, &rear_stats);
+    r.tagged_anchors = TagAnchors(anchors, r.v1, config.refinement);
+    r.refined = SmoothMap(log, r.geometry, r.poses.track, r.candidates, members, r.v1, r.tagged_anchors, rear,
+                          config.smoothing,
+                          config.v1.correct_half_view_centroid, streams, &r.smoothing);
+    r.refined.scans = rear_stats.scans;
+    r.refined.detections = rear_stats.detections;
+    r.refined.ground_rejected = rear_stats.ground_rejected;
+    r.refined.moving_rejected = rear_stats.moving_rejected;
+  } else {
+    r.tagged_anchors = TagAnchors(anchors, r.v1, config.refinement);
+    r.refined = RefineMap(log, r.geometry, r.poses.track, r.v1, anchors, config.refinement, streams, trace != nullptr);
+  }
   r.v2 = r.refined.v2;
-  r.refinement = "ekf_slam";
+  r.refinement = config.refinement_method;
   if (!truth.empty() && !r.refined.trajectory.empty()) {
     double sum = 0, worst = 0;
     size_t j = 0;
@@ -122,6 +140,10 @@ MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, 
     r.refined_pose_max_error_m = worst;
   }
   r.stage_s["refinement"] = Since(t0);
+  report("route", 0.99);
+  t0 = Clock::now();
+  r.route = GenerateRoute(RouteTrack(r, config.route), config.route, annotations);
+  r.stage_s["route"] = Since(t0);
   report("done", 1.0);
   return r;
 }

@@ -11,6 +11,8 @@
 #include "stack/mapping/landmark_map_v1.h"
 #include "stack/mapping/landmark_segmentation.h"
 #include "stack/mapping/map_refinement.h"
+#include "stack/mapping/map_smoothing.h"
+#include "stack/mapping/route_generation.h"
 #include "stack/mapping/trike_pose_estimation.h"
 
 namespace sws::mapping {
@@ -22,12 +24,17 @@ struct MapBuildConfig {
   TrikePoseEstimationConfig poses;
   LandmarkSegmentationConfig segmentation;
   LandmarkMapV1Config v1;
-  MapRefinementConfig refinement;
+  MapRefinementConfig refinement;  // the rear-lidar detector, anchors' tagging and the EKF SLAM
+  // M_v1 -> M_v2: "smoother" (MapSmoothingConfig: every measurement in one least-squares
+  // problem) or "ekf_slam" (the paper's filter, section 4.3).
+  std::string refinement_method = "smoother";
+  MapSmoothingConfig smoothing;
   // Before the refinement, tagged anchors seen by the side lidars become position fixes of the
   // trike at those instants (sigma of the anchor), the poses are estimated again and v1 is
   // rebuilt: the GPS error, metres under multipath, no longer sets v1's error between corners.
   bool anchor_pose_fixes = true;
   int anchor_fix_passes = 2;  // tag, fix, rebuild v1; again on the better v1
+  RouteGenerationConfig route;  // the route network (section 4.4)
 
   template <class A>
   void Visit(A& a) {
@@ -36,8 +43,11 @@ struct MapBuildConfig {
     a("segmentation", segmentation);
     a("v1", v1);
     a("refinement", refinement);
+    a("refinement_method", refinement_method, OneOf{{"smoother", "ekf_slam"}});
+    a("smoothing", smoothing);
     a("anchor_pose_fixes", anchor_pose_fixes);
     a("anchor_fix_passes", anchor_fix_passes, {1, 10});
+    a("route", route);
   }
 };
 
@@ -51,6 +61,9 @@ struct MapBuildResult {
   LandmarkMap v2;
   std::string refinement = "none";
   MapRefinementResult refined;
+  RouteNetwork route;  // from the refined trajectory, with the annotations applied
+  MapSmoothingStats smoothing;  // refinement "smoother" only
+  std::vector<Anchor> tagged_anchors;  // each naming the v1 (and v2) landmark it was tagged to
   std::map<std::string, double> stage_s;  // wall time per stage
   double log_duration_s = 0.0;
   // Against the log's ground_truth stream when it has one (simulated logs): xy error of the
@@ -63,8 +76,10 @@ struct MapBuildResult {
 // progress(stage, fraction 0..1) is called now and then.
 using MapBuildProgress = std::function<void(const std::string& stage, double fraction)>;
 
-// trace: when set, receives every cluster of every window with its verdict.
+// trace: when set, receives every cluster of every window with its verdict. annotations: the
+// operator's for the route network (InputError naming one that does not fit the drive).
 MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, const std::vector<Anchor>& anchors,
-                        const MapBuildProgress& progress = {}, std::vector<ClusterTrace>* trace = nullptr);
+                        const MapBuildProgress& progress = {}, std::vector<ClusterTrace>* trace = nullptr,
+                        const RouteAnnotations& annotations = {});
 
 }  // namespace sws::mapping

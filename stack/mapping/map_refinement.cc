@@ -59,6 +59,68 @@ Rigid2d Planar(const Rigid3d& t) { return Rigid2d(t.translation().head<2>(), t.Y
 
 }  // namespace
 
+std::vector<RearScan> DetectRearPoles(const io::LogReader& log, const TrikeGeometry& geometry, const PoseTrack& track,
+                                      const MapRefinementConfig& config, const TrikeStreams& streams,
+                                      RearDetectionStats* stats) {
+  const Rigid3d& base_from_sensor_3d = geometry.BaseFromSensor(streams.lidar_rear);
+  const std::vector<PoseSample>& samples = track.samples();
+  const perception::ScanPoleDetector detector(config.detector);
+  std::deque<std::pair<Time, Eigen::Vector2d>> recent;  // detections of the last static_max_age_s
+  std::vector<RearScan> out;
+  for (const msgs::LaserScan& scan : log.Read<msgs::LaserScan>(streams.lidar_rear)) {
+    if (!track.Covers(scan.stamp)) continue;
+    ++stats->scans;
+    RearScan& kept = out.emplace_back();
+    kept.stamp = scan.stamp;
+    while (!recent.empty() && (scan.stamp - recent.front().first).seconds() > config.static_max_age_s) recent.pop_front();
+    const PoseSample now = track.At(scan.stamp);
+    const Rigid3d map_from_sensor_3d = now.MapFromBase() * base_from_sensor_3d;
+    for (const msgs::PoleDetection& d : detector.Detect(scan).detections) {
+      if (d.range_m > config.max_range_m) continue;
+      // Height above the path the trike drove over: the nearest of its poses in the last 30 s.
+      const Eigen::Vector3d at = map_from_sensor_3d * Eigen::Vector3d(d.range_m * std::cos(d.bearing_rad),
+                                                                      d.range_m * std::sin(d.bearing_rad), 0.0);
+      double best = 1e300, path_z = now.state(2);
+      for (auto it = std::upper_bound(samples.begin(), samples.end(), scan.stamp,
+                                      [](Time t, const PoseSample& p) { return t < p.stamp; });
+           it != samples.begin();) {
+        --it;
+        if ((scan.stamp - it->stamp).seconds() > 30.0) break;
+        const double dxy = (it->state.head<2>() - at.head<2>()).squaredNorm();
+        if (dxy < best) {
+          best = dxy;
+          path_z = it->state(2);
+        }
+      }
+      if (at.z() - path_z < config.min_height_above_path_m) {
+        ++stats->ground_rejected;
+        continue;
+      }
+      recent.push_back({scan.stamp, at.head<2>()});
+      bool seen_before = false;
+      for (const auto& [t, xy] : recent) {
+        const double age = (scan.stamp - t).seconds();
+        if (age >= config.static_min_age_s && age <= config.static_max_age_s &&
+            (xy - at.head<2>()).norm() < config.static_radius_m) {
+          seen_before = true;
+          break;
+        }
+      }
+      if (!seen_before) {
+        ++stats->moving_rejected;
+        continue;
+      }
+      Observation z;
+      z.range_m = d.range_m;
+      z.bearing_rad = d.bearing_rad;
+      z.signature_m = std::max(0.0, d.radius_m);
+      kept.detections.push_back(z);
+      ++stats->detections;
+    }
+  }
+  return out;
+}
+
 MapRefinementResult RefineMap(const io::LogReader& log, const TrikeGeometry& geometry, const PoseTrack& v1_track,
                               const LandmarkMap& v1, const std::vector<Anchor>& anchors,
                               const MapRefinementConfig& config, const TrikeStreams& streams, bool trace) {
@@ -67,38 +129,40 @@ MapRefinementResult RefineMap(const io::LogReader& log, const TrikeGeometry& geo
   const std::vector<Anchor> tagged = TagAnchors(anchors, v1, config);
   r.anchors_tagged = static_cast<int>(tagged.size());
 
+  RearDetectionStats detection_stats;
+  const std::vector<RearScan> scans = DetectRearPoles(log, geometry, v1_track, config, streams, &detection_stats);
+  r.scans = detection_stats.scans;
+  r.detections = detection_stats.detections;
+  r.ground_rejected = detection_stats.ground_rejected;
+  r.moving_rejected = detection_stats.moving_rejected;
+
   const PoseSample& first = v1_track.samples().front();
   EkfSlam slam(first.MapFromBase2d(), first.Covariance2d(), config.slam);
   slam.SetPriorMap(v1, tagged);
-  const Rigid3d& base_from_sensor_3d = geometry.BaseFromSensor(streams.lidar_rear);
-  const Rigid2d base_from_sensor = Planar(base_from_sensor_3d);
-  const std::vector<PoseSample>& samples = v1_track.samples();
-  const perception::ScanPoleDetector detector(config.detector);
+  const Rigid2d base_from_sensor = Planar(geometry.BaseFromSensor(streams.lidar_rear));
 
-  std::deque<std::pair<Time, Eigen::Vector2d>> recent;  // detections of the last static_max_age_s
   std::optional<msgs::WheelTicks> last_ticks;
   double dl_sum = 0.0, da_sum = 0.0;
   Rigid2d increment;  // since the last Predict, in the body frame at the last Predict
-  io::LogCursor cursor = log.Merge({streams.wheel_ticks, streams.lidar_rear});
-  while (std::optional<io::LogRecord> rec = cursor.Next()) {
-    if (!v1_track.Covers(rec->stamp())) continue;
-    if (const auto* ticks = std::get_if<msgs::WheelTicks>(&rec->message)) {
+  const std::vector<msgs::WheelTicks> ticks = log.Read<msgs::WheelTicks>(streams.wheel_ticks);
+  size_t next_tick = 0;
+  for (const RearScan& scan : scans) {
+    // Odometry up to this scan (ticks at the same stamp first, as the merged log order had them).
+    for (; next_tick < ticks.size() && ticks[next_tick].stamp <= scan.stamp; ++next_tick) {
+      const msgs::WheelTicks& t = ticks[next_tick];
+      if (!v1_track.Covers(t.stamp)) continue;
       if (last_ticks) {
-        const double per_tick = 2.0 * M_PI * geometry.wheel_radius_m / std::max(1, ticks->ticks_per_revolution);
-        const double dl_left = static_cast<double>(ticks->left_ticks - last_ticks->left_ticks) * per_tick;
-        const double dl_right = static_cast<double>(ticks->right_ticks - last_ticks->right_ticks) * per_tick;
+        const double per_tick = 2.0 * M_PI * geometry.wheel_radius_m / std::max(1, t.ticks_per_revolution);
+        const double dl_left = static_cast<double>(t.left_ticks - last_ticks->left_ticks) * per_tick;
+        const double dl_right = static_cast<double>(t.right_ticks - last_ticks->right_ticks) * per_tick;
         const double dl = (dl_left + dl_right) / 2, da = (dl_right - dl_left) / geometry.track_width_m;
         // Arc: move along the mean heading of the step.
         increment = increment * Rigid2d(dl * std::cos(da / 2), dl * std::sin(da / 2), da);
         dl_sum += std::abs(dl);
         da_sum += std::abs(da);
       }
-      last_ticks = *ticks;
-      continue;
+      last_ticks = t;
     }
-    const auto* scan = std::get_if<msgs::LaserScan>(&rec->message);
-    if (!scan) continue;
-    ++r.scans;
     // Predict to this scan with the odometry since the last one.
     const double sl = config.linear_sigma_per_m * dl_sum;
     const double sa = config.angular_sigma_per_m * dl_sum + config.angular_sigma_per_rad * da_sum;
@@ -107,62 +171,16 @@ MapRefinementResult RefineMap(const io::LogReader& log, const TrikeGeometry& geo
     increment = Rigid2d();
     dl_sum = da_sum = 0.0;
 
-    while (!recent.empty() && (scan->stamp - recent.front().first).seconds() > config.static_max_age_s) recent.pop_front();
-    msgs::PoleDetections found = detector.Detect(*scan);
-    std::vector<Observation> observations;
-    const PoseSample now = v1_track.At(scan->stamp);
-    const Rigid3d map_from_sensor_3d = now.MapFromBase() * base_from_sensor_3d;
-    for (const msgs::PoleDetection& d : found.detections) {
-      if (d.range_m > config.max_range_m) continue;
-      // Height above the path the trike drove over: the nearest of its poses in the last 30 s.
-      const Eigen::Vector3d at = map_from_sensor_3d * Eigen::Vector3d(d.range_m * std::cos(d.bearing_rad),
-                                                                      d.range_m * std::sin(d.bearing_rad), 0.0);
-      double best = 1e300, path_z = now.state(2);
-      for (auto it = std::upper_bound(samples.begin(), samples.end(), scan->stamp,
-                                      [](Time t, const PoseSample& p) { return t < p.stamp; });
-           it != samples.begin();) {
-        --it;
-        if ((scan->stamp - it->stamp).seconds() > 30.0) break;
-        const double dxy = (it->state.head<2>() - at.head<2>()).squaredNorm();
-        if (dxy < best) {
-          best = dxy;
-          path_z = it->state(2);
-        }
-      }
-      if (at.z() - path_z < config.min_height_above_path_m) {
-        ++r.ground_rejected;
-        continue;
-      }
-      recent.push_back({scan->stamp, at.head<2>()});
-      bool seen_before = false;
-      for (const auto& [t, xy] : recent) {
-        const double age = (scan->stamp - t).seconds();
-        if (age >= config.static_min_age_s && age <= config.static_max_age_s &&
-            (xy - at.head<2>()).norm() < config.static_radius_m) {
-          seen_before = true;
-          break;
-        }
-      }
-      if (!seen_before) {
-        ++r.moving_rejected;
-        continue;
-      }
-      Observation z;
-      z.range_m = d.range_m;
-      z.bearing_rad = d.bearing_rad;
-      z.signature_m = std::max(0.0, d.radius_m);
-      observations.push_back(z);
-    }
-    r.detections += static_cast<int>(observations.size());
+    const std::vector<Observation>& observations = scan.detections;
     if (trace) {
-      const Rigid2d map_from_sensor = v1_track.At(scan->stamp).MapFromBase2d() * base_from_sensor;
+      const Rigid2d map_from_sensor = v1_track.At(scan.stamp).MapFromBase2d() * base_from_sensor;
       for (const Observation& z : observations)
         r.detections_on_v1.push_back(map_from_sensor * Eigen::Vector2d(z.range_m * std::cos(z.bearing_rad), z.range_m * std::sin(z.bearing_rad)));
     }
     if (config.track_prior_frame) {
       // v1 was built on the v1 trajectory: where the filter's pose sits relative to it now is
       // where v1's local error sits.
-      slam.SetPriorFrame(slam.Pose() * v1_track.At(scan->stamp).MapFromBase2d().inverse());
+      slam.SetPriorFrame(slam.Pose() * v1_track.At(scan.stamp).MapFromBase2d().inverse());
     }
     if (!observations.empty()) {
       const EkfSlamUpdateStats s = slam.Update(observations, base_from_sensor);
@@ -173,7 +191,7 @@ MapRefinementResult RefineMap(const io::LogReader& log, const TrikeGeometry& geo
       r.outcomes.candidate += s.candidate;
       r.outcomes.added += s.added;
     }
-    r.trajectory.push_back({scan->stamp, slam.Pose()});
+    r.trajectory.push_back({scan.stamp, slam.Pose()});
   }
 
   r.v2 = slam.Landmarks();

@@ -88,6 +88,20 @@ struct MapRefinementResult {
   std::vector<Eigen::Vector2d> detections_on_v1;
 };
 
+// The rear lidar's pole detections of one scan that passed the ground and static-object tests
+// (MapRefinementConfig), in the sensor frame.
+struct RearScan {
+  Time stamp;
+  std::vector<Observation> detections;
+};
+struct RearDetectionStats {
+  int scans = 0, detections = 0, ground_rejected = 0, moving_rejected = 0;
+};
+// Every rear scan within the track's time span, in time order (scans without detections too).
+std::vector<RearScan> DetectRearPoles(const io::LogReader& log, const TrikeGeometry& geometry, const PoseTrack& track,
+                                      const MapRefinementConfig& config, const TrikeStreams& streams,
+                                      RearDetectionStats* stats);
+
 // Tags each anchor without a landmark_id to a v1 landmark: among the v1 landmarks within the
 // search radius, the one whose offset (anchor - landmark) agrees best with the offsets other
 // anchors can have, weighted by their distance (v1's error is a slowly varying GPS error, so

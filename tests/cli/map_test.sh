@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # sws map build / map eval on a short trike drive in the tiny world: the documented files and
 # JSON keys, the same log gives the same map, and bad input (empty log, a log without the side
-# lidars, an anchor naming an unknown landmark, an unwritable output) gives exit code 2, a
-# message naming what is wrong, and no map folder.
+# lidars, an anchor naming an unknown landmark, a bad route annotations file or one that does not
+# fit the drive, an unwritable output) gives exit code 2, a message naming what is wrong, and no
+# map folder.
 set -u
 sws="$1"
 tmp=$(mktemp -d)
@@ -15,17 +16,23 @@ fail() { echo "FAIL $*"; failures=$((failures + 1)); }
 "$sws" sim record --world worlds/tiny.yaml --robot wheelchair --route 1:2 --seed 3 --out "$tmp/chair.swslog" >/dev/null || fail "record chair"
 
 "$sws" map build "$tmp/trike.swslog" --out "$tmp/map" --anchors "$tmp/world/anchors.yaml" >"$tmp/build.txt" 2>&1 || fail "build: $(cat "$tmp/build.txt")"
-for f in landmarks_v1.geojson landmarks.geojson map.json trajectory.tum trajectory_refined.tum; do
+for f in landmarks_v1.geojson landmarks.geojson route.geojson map.json trajectory.tum trajectory_refined.tum; do
   test -s "$tmp/map/$f" || fail "map build wrote no $f"
 done
 tail -n 1 "$tmp/build.txt" | grep -q '"speed_vs_real_time"' || fail "build's last line is not its JSON"
+grep -q '"route": {' "$tmp/map/map.json" || fail "map.json has no route counts"
+grep -q '"feature": "edge"' "$tmp/map/route.geojson" || fail "route.geojson has no edges"
 "$sws" map build "$tmp/trike.swslog" --out "$tmp/map2" --anchors "$tmp/world/anchors.yaml" >/dev/null 2>&1 || fail "build again"
 cmp -s "$tmp/map/landmarks.geojson" "$tmp/map2/landmarks.geojson" || fail "same log, different maps"
+cmp -s "$tmp/map/route.geojson" "$tmp/map2/route.geojson" || fail "same log, different routes"
 
 "$sws" map eval "$tmp/map" --truth "$tmp/world" >"$tmp/eval.txt" 2>&1 || fail "eval: $(cat "$tmp/eval.txt")"
-for key in truth_count matched recall false_positives precision mean_error_m max_error_m by_type route_matches_truth; do
+for key in truth_count matched recall false_positives precision mean_error_m max_error_m by_type route_matches_truth \
+           hausdorff_m crossings_found crossings_missed crossings_extra strongly_connected; do
   tail -n 1 "$tmp/eval.txt" | grep -q "\"$key\"" || fail "eval JSON lacks $key"
 done
+# The drive covers part of the loop (destinations 1 to 2): its route cannot match the whole truth.
+tail -n 1 "$tmp/eval.txt" | grep -q '"route_matches_truth":false' || fail "a partial drive's route matches the truth"
 "$sws" map eval "$tmp/map" --truth "$tmp/world" --map v1 | tail -n 1 | grep -q '"map":"v1"' || fail "eval --map v1"
 
 expect_error() {  # name, out dir, pattern, args...
@@ -50,6 +57,15 @@ YAML
 expect_error "unknown anchor id" "$tmp/m3" "made-up corner" map build "$tmp/trike.swslog" --out "$tmp/m3" --anchors "$tmp/bad_anchor.yaml"
 printf 'anchors:\n  - name: x\n    sigma_m: 0.3\n' >"$tmp/no_position.yaml"
 expect_error "anchor without position" "$tmp/m4" "x_m and y_m" map build "$tmp/trike.swslog" --out "$tmp/m4" --anchors "$tmp/no_position.yaml"
+printf 'stretches:\n  - name: slow zone\n    points: [{x_m: 0, y_m: 0}]\n    speed_limit_mps: -1\n' >"$tmp/bad_annotations.yaml"
+expect_error "negative speed annotation" "$tmp/m5" "bad_annotations.yaml:4:22: stretches\[0\].speed_limit_mps: -1 is out of range" \
+  map build "$tmp/trike.swslog" --out "$tmp/m5" --annotations "$tmp/bad_annotations.yaml"
+[ ! -e "$tmp/m5" ] || fail "a bad annotations file left a map folder"
+expect_error "missing annotations" "$tmp/m6" "no_such_annotations.yaml" \
+  map build "$tmp/trike.swslog" --out "$tmp/m6" --annotations "$tmp/no_such_annotations.yaml"
+printf 'crossings:\n  - name: far away\n    from: {x_m: 5000, y_m: 0}\n    to: {x_m: 5010, y_m: 0}\n' >"$tmp/far_annotations.yaml"
+expect_error "annotation off the drive" "$tmp/m7" "crossings\[0\] 'far away': from" \
+  map build "$tmp/trike.swslog" --out "$tmp/m7" --annotations "$tmp/far_annotations.yaml"
 expect_error "unwritable output" "" "/proc/sws_map" map build "$tmp/trike.swslog" --out /proc/sws_map
 expect_error "eval of a missing map" "" "no_such_map" map eval "$tmp/no_such_map" --truth "$tmp/world"
 mkdir -p "$tmp/not_a_world"
