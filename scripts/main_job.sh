@@ -25,7 +25,7 @@ $sws map build "$out/trike_lap.swslog" --out "$out/map" --anchors "$out/lehigh_l
 for v in v1 v2; do
   echo
   echo "map $v:"
-  $sws map eval "$out/map" --truth "$out/lehigh_loop" --map $v | head -n 4 | tail -n 3
+  $sws map eval "$out/map" --truth "$out/lehigh_loop" --map $v | head -n 6 | tail -n 5
 done
 cat <<MSG
 
@@ -36,7 +36,9 @@ Pictures:      $out/lehigh_loop_top.png  (map: poles by type, route, stops, dest
                $out/lehigh_loop_street.png  (street view from the loop)
 Run log:       $out/wheelchair_9_to_7.swslog  (SQLite; docs/log-format.md; sws log info)
 Clip:          $out/wheelchair_9_to_7.mp4  (chase camera, lidar hits in red)
-Map:           $out/map/  (landmarks_v1.geojson, landmarks.geojson = v2, map.json, trajectories;
-               docs/map-files.md). v1: side lidars on GPS + encoder poses pinned by the anchors;
-               v2: EKF SLAM on the rear lidar. Open both in QGIS over lehigh_loop/landmarks.geojson.
+Map:           $out/map/  (landmarks_v1.geojson, landmarks.geojson = v2, route.geojson, map.json,
+               trajectories; docs/map-files.md). v1: side lidars on GPS + encoder poses pinned by
+               the anchors; v2: the whole drive smoothed (odometry, GPS, anchors, side and rear
+               lidars); route: the network from the refined trajectory, crossings suggested.
+               Open them in QGIS over lehigh_loop/landmarks.geojson and route.geojson.
 MSG

@@ -29,6 +29,7 @@ struct BuildOptions {
   std::string log_file;
   std::string out_dir;
   std::string anchors_file;
+  int anchor_count = -1;
   std::string annotations_file;
   std::string config_file;
   bool trace = false;
@@ -71,6 +72,7 @@ void RunBuild(const BuildOptions& o) {
   const MapFrame frame(mapping::ReadTrikeGeometry(log).origin);  // checks the log before any work
   std::vector<mapping::Anchor> anchors;
   if (!o.anchors_file.empty()) anchors = mapping::LoadAnchors(o.anchors_file, frame);
+  if (o.anchor_count >= 0) anchors = mapping::SpreadAnchors(anchors, o.anchor_count);
   mapping::RouteAnnotations annotations;
   if (!o.annotations_file.empty()) annotations = mapping::LoadRouteAnnotations(o.annotations_file, frame);
   io::OutputDirectory out(o.out_dir);  // nothing appears in DIR unless every file is written
@@ -260,6 +262,9 @@ void AddMapCommand(CLI::App& app) {
   b->add_option("log", build->log_file, "Trike log (.swslog) from `sws sim record --robot trike` or an import")->required();
   b->add_option("--out", build->out_dir, "Output folder (created if missing; written only when complete)")->required();
   b->add_option("--anchors", build->anchors_file, "Anchors YAML (satellite-tagged landmarks), e.g. WORLDDIR/anchors.yaml");
+  b->add_option("--anchor-count", build->anchor_count,
+                "Use only this many of the anchors, spread over the map (farthest-point sampling): the anchor study")
+      ->check(CLI::Range(0, 100000));
   b->add_option("--annotations", build->annotations_file, "Route annotations YAML: crossings to add, redefine or remove; speed limits, stops, closures (docs/map-files.md)");
   b->add_option("--config", build->config_file, "Mapping parameters YAML (MapBuildConfig; defaults otherwise)");
   b->add_flag("--trace", build->trace, "Also write clusters.geojson: every cluster of every window with its gate verdict");

@@ -1,5 +1,6 @@
 #include "stack/mapping/anchors_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -74,6 +75,19 @@ void CheckAnchorIds(const std::vector<Anchor>& anchors, const LandmarkMap& v1, c
       throw InputError(source + ": anchor '" + a.name + "' names landmark_id " + std::to_string(a.landmark_id) +
                        ", which is not in the v1 map (" + std::to_string(v1.size()) + " landmarks)");
   }
+}
+
+std::vector<Anchor> SpreadAnchors(const std::vector<Anchor>& anchors, int count) {
+  if (count >= static_cast<int>(anchors.size())) return anchors;
+  std::vector<Anchor> out;
+  std::vector<double> distance(anchors.size(), 1e300);  // to the nearest chosen anchor
+  for (size_t next = 0; static_cast<int>(out.size()) < count;) {
+    out.push_back(anchors[next]);
+    for (size_t i = 0; i < anchors.size(); ++i)
+      distance[i] = std::min(distance[i], (anchors[i].position_m - anchors[next].position_m).norm());
+    next = static_cast<size_t>(std::max_element(distance.begin(), distance.end()) - distance.begin());
+  }
+  return out;
 }
 
 }  // namespace sws::mapping

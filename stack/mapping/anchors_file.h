@@ -21,6 +21,10 @@ namespace sws::mapping {
 // lat/lon nor x/y, or a non-positive sigma.
 std::vector<Anchor> LoadAnchors(const std::filesystem::path& file, const MapFrame& frame);
 
+// `count` of the anchors spread over the map (farthest-point sampling from the first), for
+// studies of how the map's error depends on their number; all of them when count >= size.
+std::vector<Anchor> SpreadAnchors(const std::vector<Anchor>& anchors, int count);
+
 // Throws InputError naming the anchor when its landmark_id is not in `v1`.
 void CheckAnchorIds(const std::vector<Anchor>& anchors, const LandmarkMap& v1, const std::string& source);
 

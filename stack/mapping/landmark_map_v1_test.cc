@@ -5,6 +5,7 @@
 #include <Eigen/Cholesky>
 
 #include "stack/common/random.h"
+#include "stack/mapping/anchors_file.h"
 #include "stack/mapping/map_refinement.h"
 
 namespace sws::mapping {
@@ -103,6 +104,30 @@ TEST(TagAnchors, PicksTheCandidateWhoseOffsetNeighboursShare) {
   const std::vector<Anchor> tagged = TagAnchors(anchors, v1, {});
   ASSERT_EQ(tagged.size(), 4u);
   for (int i = 0; i < 4; ++i) EXPECT_EQ(tagged[i].landmark_id, 2 * i) << tagged[i].name;
+}
+
+}  // namespace
+}  // namespace sws::mapping
+
+namespace sws::mapping {
+namespace {
+
+TEST(SpreadAnchors, KeepsTheFarthestApartFirst) {
+  std::vector<Anchor> anchors(5);
+  const Eigen::Vector2d at[] = {{0, 0}, {10, 1}, {100, 0}, {100, 100}, {0, 100}};
+  for (int i = 0; i < 5; ++i) {
+    anchors[static_cast<size_t>(i)].position_m = at[i];
+    anchors[static_cast<size_t>(i)].name = std::to_string(i);
+  }
+  const std::vector<Anchor> two = SpreadAnchors(anchors, 2);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0].name, "0");
+  EXPECT_EQ(two[1].name, "3");  // the opposite corner
+  const std::vector<Anchor> four = SpreadAnchors(anchors, 4);
+  ASSERT_EQ(four.size(), 4u);
+  for (const Anchor& a : four) EXPECT_NE(a.name, "1");  // the one beside the first is left out
+  EXPECT_EQ(SpreadAnchors(anchors, 0).size(), 0u);
+  EXPECT_EQ(SpreadAnchors(anchors, 9).size(), 5u);
 }
 
 }  // namespace

@@ -57,6 +57,7 @@ YAML
 expect_error "unknown anchor id" "$tmp/m3" "made-up corner" map build "$tmp/trike.swslog" --out "$tmp/m3" --anchors "$tmp/bad_anchor.yaml"
 printf 'anchors:\n  - name: x\n    sigma_m: 0.3\n' >"$tmp/no_position.yaml"
 expect_error "anchor without position" "$tmp/m4" "x_m and y_m" map build "$tmp/trike.swslog" --out "$tmp/m4" --anchors "$tmp/no_position.yaml"
+expect_error "negative anchor count" "$tmp/m5" "anchor-count" map build "$tmp/trike.swslog" --out "$tmp/m5" --anchors "$tmp/world/anchors.yaml" --anchor-count -1
 printf 'stretches:\n  - name: slow zone\n    points: [{x_m: 0, y_m: 0}]\n    speed_limit_mps: -1\n' >"$tmp/bad_annotations.yaml"
 expect_error "negative speed annotation" "$tmp/m5" "bad_annotations.yaml:4:22: stretches\[0\].speed_limit_mps: -1 is out of range" \
   map build "$tmp/trike.swslog" --out "$tmp/m5" --annotations "$tmp/bad_annotations.yaml"
