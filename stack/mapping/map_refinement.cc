@@ -152,10 +152,8 @@ MapRefinementResult RefineMap(const io::LogReader& log, const TrikeGeometry& geo
       const msgs::WheelTicks& t = ticks[next_tick];
       if (!v1_track.Covers(t.stamp)) continue;
       if (last_ticks) {
-        const double per_tick = 2.0 * M_PI * geometry.wheel_radius_m / std::max(1, t.ticks_per_revolution);
-        const double dl_left = static_cast<double>(t.left_ticks - last_ticks->left_ticks) * per_tick;
-        const double dl_right = static_cast<double>(t.right_ticks - last_ticks->right_ticks) * per_tick;
-        const double dl = (dl_left + dl_right) / 2, da = (dl_right - dl_left) / geometry.track_width_m;
+        const WheelStep step = EncoderStep(*last_ticks, t, geometry);
+        const double dl = step.distance_m, da = step.turn_rad;
         // Arc: move along the mean heading of the step.
         increment = increment * Rigid2d(dl * std::cos(da / 2), dl * std::sin(da / 2), da);
         dl_sum += std::abs(dl);

@@ -22,13 +22,11 @@ class DeadReckoning {
     std::optional<msgs::WheelTicks> last;
     for (const msgs::WheelTicks& t : log.Read<msgs::WheelTicks>(stream)) {
       if (last && t.stamp > stamps_.back()) {
-        const double per_tick = 2.0 * M_PI * geometry.wheel_radius_m / std::max(1, t.ticks_per_revolution);
-        const double dl_left = static_cast<double>(t.left_ticks - last->left_ticks) * per_tick;
-        const double dl_right = static_cast<double>(t.right_ticks - last->right_ticks) * per_tick;
-        const double da = (dl_right - dl_left) / geometry.track_width_m;
+        const WheelStep step = EncoderStep(*last, t, geometry);
+        const double da = step.turn_rad;
         // On a grade the wheels roll further than the trike moves in the plane: project with
         // the estimated pitch (Eq. 1's cos(beta)).
-        const double dl = (dl_left + dl_right) / 2 * std::cos(track.At(t.stamp).state(4));
+        const double dl = step.distance_m * std::cos(track.At(t.stamp).state(4));
         poses_.push_back(poses_.back() * Rigid2d(dl * std::cos(da / 2), dl * std::sin(da / 2), da));
         travelled_.push_back(travelled_.back() + std::abs(dl));
         turned_.push_back(turned_.back() + std::abs(da));

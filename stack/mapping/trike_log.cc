@@ -1,5 +1,6 @@
 #include "stack/mapping/trike_log.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -87,6 +88,13 @@ TrikeGeometry ReadTrikeGeometry(const io::LogReader& log, const TrikeStreams& st
   const double fov = Number(rear, "fov_rad", where + "." + streams.lidar_rear);
   g.lidar_bearing_sigma_rad = beams > 1 ? fov / (beams - 1) / std::sqrt(12.0) : 0.01;
   return g;
+}
+
+WheelStep EncoderStep(const msgs::WheelTicks& last, const msgs::WheelTicks& now, const TrikeGeometry& geometry) {
+  const double per_tick = 2.0 * M_PI * geometry.wheel_radius_m / std::max(1, now.ticks_per_revolution);
+  const double dl_left = static_cast<double>(now.left_ticks - last.left_ticks) * per_tick;
+  const double dl_right = static_cast<double>(now.right_ticks - last.right_ticks) * per_tick;
+  return {(dl_left + dl_right) / 2, (dl_right - dl_left) / geometry.track_width_m};
 }
 
 }  // namespace sws::mapping

@@ -9,6 +9,7 @@
 #include "stack/common/map_frame.h"
 #include "stack/common/rigid_transform.h"
 #include "stack/io/swslog_reader.h"
+#include "stack/msgs/wheel_ticks.h"
 
 namespace sws::mapping {
 
@@ -37,6 +38,14 @@ struct TrikeGeometry {
 
 // Throws InputError naming the log and what is missing (a stream, a metadata key, a field)
 // when the log cannot be mapped.
+// The encoder step between two wheel-tick messages: distance travelled by the midpoint of the
+// encoder wheels (m, along the ground) and heading change (rad, left positive).
+struct WheelStep {
+  double distance_m = 0.0;
+  double turn_rad = 0.0;
+};
+WheelStep EncoderStep(const msgs::WheelTicks& last, const msgs::WheelTicks& now, const TrikeGeometry& geometry);
+
 TrikeGeometry ReadTrikeGeometry(const io::LogReader& log, const TrikeStreams& streams = {});
 
 }  // namespace sws::mapping

@@ -71,16 +71,14 @@ TrikePoseEstimate EstimateTrikePoses(const io::LogReader& log, const TrikeGeomet
     }
     if (const auto* ticks = std::get_if<msgs::WheelTicks>(&r->message)) {
       if (ekf && last_ticks) {
-        const double per_tick = 2.0 * M_PI * geometry.wheel_radius_m / std::max(1, ticks->ticks_per_revolution);
-        const double dl_left = static_cast<double>(ticks->left_ticks - last_ticks->left_ticks) * per_tick;
-        const double dl_right = static_cast<double>(ticks->right_ticks - last_ticks->right_ticks) * per_tick;
-        const double dl = (dl_left + dl_right) / 2;
+        const WheelStep step = EncoderStep(*last_ticks, *ticks, geometry);
+        const double dl = step.distance_m;
         if (!samples.empty()) {  // the previous sample has had all its updates: filtered
           samples.back().state = ekf->state();
           samples.back().covariance = ekf->covariance();
         }
         const TrikePoseEkf::Covariance f = TrikePoseEkf::StateJacobian(ekf->state(), dl);
-        ekf->Predict(dl, (dl_right - dl_left) / geometry.track_width_m);
+        ekf->Predict(dl, step.turn_rad);
         ++out.predictions;
         samples.push_back({ticks->stamp, ekf->state(), ekf->covariance(),
                            last_attitude ? Roll(last_attitude->orientation * imu_from_base) : 0.0});
