@@ -63,7 +63,9 @@ struct MapBuildResult {
   MapRefinementResult refined;
   RouteNetwork route;  // from the refined trajectory, with the annotations applied
   MapSmoothingStats smoothing;  // refinement "smoother" only
-  std::vector<Anchor> tagged_anchors;  // each naming the v1 (and v2) landmark it was tagged to
+  // Each naming the v1 landmark TagAnchors chose; the smoother tags them again between its
+  // passes, so v2 may pin an anchor to a neighbour of that landmark.
+  std::vector<Anchor> tagged_anchors;
   std::map<std::string, double> stage_s;  // wall time per stage
   double log_duration_s = 0.0;
   // Against the log's ground_truth stream when it has one (simulated logs): xy error of the

@@ -26,7 +26,7 @@ struct MapSmoothingConfig {
   // Encoder odometry noise between keyframes (per metre travelled, per radian turned).
   // At the level of the simulated trike's encoders, measured against ground truth on the
   // lehigh_loop seed-1 lap (relative motion over 5, 25 and 100 m: 2, 5 and 20 mm sd along and
-  // 0.4, 0.55 and 0.8 mrad in yaw; a corner turn up to 3 mrad). Looser values let the 0.3 m
+  // 0.4, 0.55 and 0.8 mrad in yaw; seed 4: 1.8 mrad per 100 m, one corner turn 5.7 mrad). Looser values let the 0.3 m
   // noise of the anchors bend the map between corners; the smoother is only as good as this model.
   double linear_sigma_per_m = 0.001;
   double lateral_sigma_per_m = 0.001;
