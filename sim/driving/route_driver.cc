@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "stack/common/angle.h"
 #include "stack/common/error.h"
@@ -27,7 +28,86 @@ int FindDestination(const worlds::World& world, const std::string& key) {
   throw InputError(fmt::format("unknown destination '{}' in world '{}'; destinations: {}", key, world.spec.name, known));
 }
 
+constexpr double kThinPostRadius = 0.06;  // m, as the collision monitor has them
+constexpr double kCrawlSpeed = 0.25;      // m/s, picking a way through where nothing faster passes
+constexpr double kMaxCorrection = 0.6;    // 1/m, the footprint check's largest change of curvature
+
+// Distance from p to the rectangle [-rear, front] x [-half_width, half_width] of the base frame (0 inside).
+double FootprintDistance(const Rigid2d& map_from_base, const DrivenRobot& r, const Eigen::Vector2d& p) {
+  const Eigen::Vector2d l = map_from_base.inverse() * p;
+  const double dx = std::max({-r.rear_m - l.x(), l.x() - r.front_m, 0.0});
+  const double dy = std::max(std::abs(l.y()) - r.half_width_m, 0.0);
+  return std::hypot(dx, dy);
+}
+
+// Distance from p to the segment ab.
+double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+// Distance between the footprint and the segment ab (0 when it crosses the footprint).
+double FootprintDistance(const Rigid2d& map_from_base, const DrivenRobot& r, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b) {
+  const Rigid2d base_from_map = map_from_base.inverse();
+  const Eigen::Vector2d la = base_from_map * a, lb = base_from_map * b;
+  // Clip the segment to the rectangle (Liang-Barsky): anything left means they cross.
+  const Eigen::Vector2d d = lb - la;
+  double t0 = 0, t1 = 1;
+  const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
+  const double q[4] = {la.x() + r.rear_m, r.front_m - la.x(), la.y() + r.half_width_m, r.half_width_m - la.y()};
+  bool crosses = true;
+  for (int i = 0; i < 4 && crosses; ++i) {
+    if (std::abs(p[i]) < 1e-12) {
+      crosses = q[i] >= 0;
+    } else {
+      const double t = q[i] / p[i];
+      if (p[i] < 0) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+      crosses = t0 <= t1;
+    }
+  }
+  if (crosses) return 0.0;
+  double dist = std::min(FootprintDistance(map_from_base, r, a), FootprintDistance(map_from_base, r, b));
+  const Eigen::Vector2d corners[4] = {
+      {-r.rear_m, -r.half_width_m}, {r.front_m, -r.half_width_m}, {r.front_m, r.half_width_m}, {-r.rear_m, r.half_width_m}};
+  for (const auto& c : corners) dist = std::min(dist, SegmentDistance(c, la, lb));
+  return dist;
+}
+
+// Distance between the footprint and an axis-aligned box (0 when they overlap): two convex polygons,
+// apart when an axis separates them, and then nearest at a corner of one of them.
+double FootprintDistance(const Rigid2d& map_from_base, const DrivenRobot& r, const worlds::AlignedBox2d& box) {
+  const Eigen::Vector2d corners[4] = {map_from_base * Eigen::Vector2d(-r.rear_m, -r.half_width_m),
+                                      map_from_base * Eigen::Vector2d(r.front_m, -r.half_width_m),
+                                      map_from_base * Eigen::Vector2d(r.front_m, r.half_width_m),
+                                      map_from_base * Eigen::Vector2d(-r.rear_m, r.half_width_m)};
+  const Eigen::Vector2d box_corners[4] = {box.min(), {box.max().x(), box.min().y()}, box.max(), {box.min().x(), box.max().y()}};
+  const Eigen::Matrix2d rot = map_from_base.RotationMatrix();
+  const Eigen::Vector2d axes[4] = {Eigen::Vector2d::UnitX(), Eigen::Vector2d::UnitY(), rot.col(0), rot.col(1)};
+  bool separated = false;
+  for (const Eigen::Vector2d& a : axes) {
+    double lo1 = 1e18, hi1 = -1e18, lo2 = 1e18, hi2 = -1e18;
+    for (const auto& p : corners) lo1 = std::min(lo1, p.dot(a)), hi1 = std::max(hi1, p.dot(a));
+    for (const auto& p : box_corners) lo2 = std::min(lo2, p.dot(a)), hi2 = std::max(hi2, p.dot(a));
+    separated = separated || hi1 < lo2 || hi2 < lo1;
+  }
+  if (!separated) return 0.0;
+  double d = 1e18;
+  for (const auto& p : corners) d = std::min(d, box.exteriorDistance(p));
+  for (const auto& p : box_corners) d = std::min(d, FootprintDistance(map_from_base, r, p));
+  return d;
+}
+
 }  // namespace
+
+DrivenRobot DrivenRobotOf(const robot::BaseSpec& base) {
+  const bool tricycle = base.kinematics == "tricycle";
+  const double center = tricycle ? base.wheelbase_m / 2 : 0.0;
+  return {center + base.length_m / 2, base.length_m / 2 - center, base.width_m / 2,
+          tricycle ? base.wheelbase_m / std::tan(base.max_steer_rad) : 0.0, base.response_time_s};
+}
 
 double DrivePath::Length() const {
   double len = 0;
@@ -81,10 +161,35 @@ DrivePath DestinationPath(const worlds::World& world, const std::string& from, c
 
 RouteDriver::RouteDriver(DrivePath path, const RouteDriverConfig& config, RandomStream random, const worlds::World* world,
                          double half_width_m)
-    : path_(std::move(path)), config_(config), random_(std::move(random)), world_(world), half_width_(half_width_m) {
+    : RouteDriver(std::move(path), config, std::move(random), world,
+                  DrivenRobot{half_width_m, half_width_m, half_width_m, 0.0, 0.0}) {}
+
+RouteDriver::RouteDriver(DrivePath path, const RouteDriverConfig& config, RandomStream random, const worlds::World* world,
+                         const DrivenRobot& robot)
+    : path_(std::move(path)),
+      config_(config),
+      random_(std::move(random)),
+      world_(world),
+      robot_(robot) {
   SWS_CHECK(path_.points.size() >= 2, "a drive path needs two points");
+  SWS_CHECK(robot.front_m > -robot.rear_m && robot.half_width_m > 0, "a driven robot needs a footprint");
   if (world_) {
     obstacles_ = worlds::SidewalkObstacles(*world_);
+    // Thin posts at the property line (fence posts, window and door supports), with the radius the
+    // collision monitor gives them.
+    for (const worlds::Distractor& d : world_->distractors) {
+      if (d.type == worlds::DistractorType::kFencePost || d.type == worlds::DistractorType::kWindowSupport ||
+          d.type == worlds::DistractorType::kDoorSupport) {
+        obstacles_.push_back({d.position, kThinPostRadius, worlds::DistractorTypeName(d.type)});
+      }
+    }
+    // Fences and shop windows: walls between the posts (the lidar hardly sees them; a person does).
+    for (const worlds::SceneGeom& g : world_->geoms) {
+      if (g.shape != worlds::GeomShape::kBox || (g.material != "fence_mesh" && g.material != "glass")) continue;
+      const Eigen::Vector2d axis = (g.orientation * Eigen::Vector3d::UnitX()).head<2>().normalized() * g.size.x();
+      const Eigen::Vector2d c = g.position.head<2>();
+      walls_.push_back({c - axis, c + axis});
+    }
     // Room on either side of the path: to the curb and to the property line (or a park path's edges).
     const worlds::WorldSpec& spec = world_->spec;
     room_ = spec.loop.polygon_m.empty()
@@ -106,10 +211,11 @@ Eigen::Vector2d RouteDriver::SmoothNormal(double s) const {
   return {-t.y(), t.x()};
 }
 
-double RouteDriver::ClearOffset(const Eigen::Vector2d& xy, double t_s, double wanted, double current, bool* wait) const {
-  *wait = false;
+double RouteDriver::ClearOffset(const Eigen::Vector2d& xy, double t_s, double wanted, double current, bool* wait,
+                                bool* walker) const {
+  *wait = *walker = false;
   // Recovering, the driver goes further out (as far as the sidewalk allows) and passes closer.
-  const double wide = std::min(config_.wide_dodge_m, room_ - half_width_ - 0.1);
+  const double wide = std::min(config_.wide_dodge_m, room_ - robot_.half_width_m - 0.1);
   const double reach = level_ >= 1 ? std::max(config_.max_dodge_m, wide) : config_.max_dodge_m;
   const double clearance = level_ >= 2 ? config_.clearance_m / 3 : config_.clearance_m;
   wanted = std::clamp(wanted, -reach, reach);
@@ -136,7 +242,7 @@ double RouteDriver::ClearOffset(const Eigen::Vector2d& xy, double t_s, double wa
   for (const worlds::FootprintCircle& o : obstacles_) consider(o.center, o.radius_m, false, false);
   for (const worlds::Pedestrian& p : world_->pedestrians) consider(p.PositionAt(t_s), p.radius_m, true, p.walking);
   // Free space between the robot's side at offset d and what it passes.
-  auto gap = [&](double d, const Ahead& a) { return std::abs(a.lateral - d) - half_width_ - a.radius; };
+  auto gap = [&](double d, const Ahead& a) { return std::abs(a.lateral - d) - robot_.half_width_m - a.radius; };
   auto blocked = [&](double d) {
     for (const Ahead& a : ahead) {
       if (gap(d, a) < clearance) return true;
@@ -158,9 +264,114 @@ double RouteDriver::ClearOffset(const Eigen::Vector2d& xy, double t_s, double wa
     if (r > room + 1e-9 || (std::abs(r - room) <= 1e-9 && std::abs(d - wanted) < std::abs(best - wanted))) room = r, best = d;
   }
   for (const Ahead& a : ahead) {
-    if (a.pedestrian && gap(best, a) < clearance && (a.walking || level_ < kMaxLevel)) *wait = true;
+    if (a.pedestrian && gap(best, a) < clearance && (a.walking || level_ < kMaxLevel)) *wait = true, *walker |= a.walking;
   }
   return best;
+}
+
+RouteDriver::Nearby RouteDriver::SceneryNear(const Eigen::Vector2d& xy, double t_s, double radius_m) const {
+  Nearby near;
+  for (const worlds::FootprintCircle& o : obstacles_) {
+    if ((o.center - xy).norm() < radius_m + o.radius_m) near.circles.push_back(o);
+  }
+  for (const worlds::Pedestrian& p : world_->pedestrians) {
+    const Eigen::Vector2d c = p.PositionAt(t_s);
+    if (!p.walking && (c - xy).norm() < radius_m + p.radius_m) near.circles.push_back({c, p.radius_m, "pedestrian"});
+  }
+  for (const worlds::Building& b : world_->buildings) {
+    if (b.footprint.exteriorDistance(xy) < radius_m) near.boxes.push_back(b.footprint);
+  }
+  for (const Wall& w : walls_) {
+    if (SegmentDistance(xy, w.a, w.b) < radius_m) near.walls.push_back(w);
+  }
+  return near;
+}
+
+double RouteDriver::Clearance(const Rigid2d& map_from_base, const Nearby& near) const {
+  double clear = 1e9;
+  for (const worlds::FootprintCircle& c : near.circles) {
+    clear = std::min(clear, std::max(0.0, FootprintDistance(map_from_base, robot_, c.center) - c.radius_m));
+  }
+  for (const worlds::AlignedBox2d& b : near.boxes) clear = std::min(clear, FootprintDistance(map_from_base, robot_, b));
+  for (const Wall& w : near.walls) clear = std::min(clear, FootprintDistance(map_from_base, robot_, w.a, w.b));
+  return clear;
+}
+
+double RouteDriver::ArcClearance(const Rigid2d& map_from_base, double k_now, double k, double lag_m, double length_m,
+                                 const Nearby& near, Eigen::Vector2d* end) const {
+  Eigen::Vector2d p = map_from_base.translation();
+  double yaw = map_from_base.rotation();
+  const int n = std::max(1, static_cast<int>(std::ceil(std::abs(length_m) / 0.1)));
+  const double ds = length_m / n;
+  double worst = 1e9;
+  for (int i = 0; i < n; ++i) {
+    const double s_mid = std::abs(ds) * (i + 0.5);
+    const double kk = k + (k_now - k) * (lag_m > 1e-6 ? std::exp(-s_mid / lag_m) : 0.0);
+    const double yaw_mid = yaw + kk * ds / 2;
+    p += ds * Eigen::Vector2d(std::cos(yaw_mid), std::sin(yaw_mid));
+    yaw += kk * ds;
+    worst = std::min(worst, Clearance(Rigid2d(p, yaw), near));
+  }
+  if (end) *end = p;
+  return worst;
+}
+
+std::optional<RouteDriver::Arc> RouteDriver::CheckedArc(const Rigid2d& map_from_base, double k, double speed_mps,
+                                                        double t_s) {
+  if (!world_) return Arc{k, speed_mps};
+  // Curvatures tried: up to the tightest turn (2 1/m for a robot that turns on the spot).
+  const double k_max = robot_.min_turn_radius_m > 0 ? 1 / robot_.min_turn_radius_m : 2.0;
+  // The path swept at a speed: check_ahead_s long (at least 0.3 m), turning from the curvature
+  // driven now to the new one over the distance covered in the robot's response time (from a
+  // standstill at once: speed and turn rate rise together).
+  const double lag = speed_now_ * robot_.response_time_s;
+  // It cannot slow down at once: the length is at least what the speed it drives now covers.
+  auto length = [&](double speed) {
+    return std::copysign(std::max(0.3, std::max(std::abs(speed), speed_now_) * config_.check_ahead_s), speed);
+  };
+  const double reach = std::max({robot_.front_m, robot_.rear_m, robot_.half_width_m}) * 1.5 + 0.5;
+  const Nearby near = SceneryNear(map_from_base.translation(), t_s, std::abs(length(speed_mps)) + reach);
+  // No closer than the margin to anything, nor (already closer) any closer than now.
+  const double need = std::min(config_.check_margin_m, Clearance(map_from_base, near)) - 1e-3;
+  auto clearance = [&](double kk, double speed) {
+    kk = std::clamp(kk, -k_max, k_max);
+    return ArcClearance(map_from_base, speed_now_ > 0.1 ? k_now_ : kk, kk, lag, length(speed), near);
+  };
+  if (clearance(k, speed_mps) >= need) return Arc{k, speed_mps};
+  checked_ = true;
+  if (speed_mps < 0) return std::nullopt;  // backing up: stop
+  // Slower (and so committed to a shorter path) on the same line; failing that, at the speed asked
+  // for (then driven at corner speed) or slower, the nearest curvature that passes, the clearer side
+  // first, within kMaxCorrection and ending on the sidewalk (or, off it, nearer the path than now):
+  // a correction must not lead away from the path.
+  const double speeds[3] = {speed_mps, std::min(speed_mps, config_.corner_speed_mps), std::min(speed_mps, kCrawlSpeed)};
+  for (int i = 1; i < 3; ++i) {
+    if (speeds[i] < speeds[i - 1] && clearance(k, speeds[i]) >= need) return Arc{k, speeds[i]};
+  }
+  std::vector<Eigen::Vector2d> local;  // the path near the robot, every 0.1 m
+  for (double ds = -2.0; ds <= 6.0 + 1e-9; ds += 0.1) local.push_back(path_.PointAt(s_ + ds));
+  auto off_path = [&](const Eigen::Vector2d& p) {
+    double d = 1e9;
+    for (const Eigen::Vector2d& q : local) d = std::min(d, (q - p).norm());
+    return d;
+  };
+  const double allowed = std::max(room_ - robot_.half_width_m, off_path(map_from_base.translation()));
+  for (int i = 0; i < 3; ++i) {
+    if (i > 0 && speeds[i] >= speeds[i - 1]) continue;
+    const double drive = i == 0 ? std::min(speed_mps, config_.corner_speed_mps) : speeds[i];
+    for (int j = 1; j * 0.05 <= kMaxCorrection + 1e-9; ++j) {
+      std::optional<double> best;
+      double best_clearance = need;
+      for (double sign : {1.0, -1.0}) {
+        const double kk = std::clamp(k + sign * 0.05 * j, -k_max, k_max);
+        Eigen::Vector2d end;
+        const double c = ArcClearance(map_from_base, speed_now_ > 0.1 ? k_now_ : kk, kk, lag, length(speeds[i]), near, &end);
+        if (c >= best_clearance && off_path(end) <= allowed) best = kk, best_clearance = c;
+      }
+      if (best) return Arc{*best, drive};
+    }
+  }
+  return std::nullopt;
 }
 
 msgs::VelocityCommand RouteDriver::Command(const Rigid3d& map_from_base, Time t, double dt) {
@@ -181,14 +392,15 @@ msgs::VelocityCommand RouteDriver::Command(const Rigid3d& map_from_base, Time t,
   cross_track_ = best_d;
   if (s_ >= total_ - (path_.closed ? 0.05 : 0.3)) {
     done_ = true;
-    waiting_ = false;
+    waiting_ = waiting_for_walker_ = false;
     return cmd;  // stop
   }
   speed_offset_ = OrnsteinUhlenbeck(speed_offset_, config_.speed_sigma_mps, config_.speed_correlation_s, dt, random_);
   lateral_ = OrnsteinUhlenbeck(lateral_, config_.lateral_sigma_m, config_.lateral_correlation_s, dt, random_);
 
-  // Watch progress: stalled for stuck_after_s, back up (unless waiting for a person, where backing
-  // up gains nothing) and try again with a wider berth; well past the place, drive normally again.
+  // Watch progress: stalled for stuck_after_s, back up (unless waiting for a person walking, who
+  // will clear; from one standing, backing up gains the room to swing out wider) and try again with
+  // a wider berth; well past the place, drive normally again.
   if (s_ > mark_s_ + 0.5) mark_s_ = s_, mark_t_ = now;
   if (level_ > 0 && s_ > level_s_ + 10.0) level_ = 0;
   if (now - mark_t_ > config_.stuck_after_s && now >= back_up_until_) {
@@ -196,15 +408,15 @@ msgs::VelocityCommand RouteDriver::Command(const Rigid3d& map_from_base, Time t,
     level_ = std::min(level_ + 1, kMaxLevel);
     level_s_ = s_;
     mark_t_ = now;
-    if (!waiting_) back_up_until_ = now + config_.back_up_s;
+    if (!waiting_for_walker_) back_up_until_ = now + config_.back_up_s;
   }
   const bool backing_up = now < back_up_until_;
 
   // Steer around what is ahead: move out at most 0.5 m/s sideways, and back (or out to a recovery's
   // wide berth, where a long robot's swinging nose would brush the fences) at 0.25 m/s.
-  bool wait = false;
+  bool wait = false, walker = false;
   const double held = lateral_ + dodge_;
-  const double offset = ClearOffset(xy, now, lateral_, held, &wait);
+  const double offset = ClearOffset(xy, now, lateral_, held, &wait, &walker);
   const double rate = std::abs(offset - lateral_) < std::abs(dodge_) || level_ > 0 ? 0.25 : 0.5;
   dodge_ += std::clamp(offset - held, -rate * dt, rate * dt);
   // Look-ahead point on the path shifted sideways by the wander and the dodge (the shift follows a
@@ -235,14 +447,34 @@ msgs::VelocityCommand RouteDriver::Command(const Rigid3d& map_from_base, Time t,
   v = v * (1 - corner) + config_.corner_speed_mps * corner;
   v = std::min(v, std::sqrt(config_.max_lateral_accel_mps2 / std::max(std::abs(curvature), 1e-6)));
   v = std::min(v, 0.3 + 0.6 * (total_ - s_));  // ease into the end of an open route
+  // Speed and curvature driven since the last call: what the robot keeps doing for a moment.
+  const double moved = have_last_ ? (xy - last_xy_).dot(Eigen::Vector2d(std::cos(yaw), std::sin(yaw))) : 0.0;
+  speed_now_ = std::abs(moved) / dt;
+  k_now_ = speed_now_ > 0.1 ? WrapAngle(yaw - last_yaw_) / moved : 0.0;
+  last_xy_ = xy, last_yaw_ = yaw, have_last_ = true;
+
   waiting_ = wait && !backing_up;
+  waiting_for_walker_ = waiting_ && walker;
+  checked_ = false;
+  if (waiting_) {
+    cmd.angular_radps = 0.1 * curvature;  // stand, turning towards the way on
+    return cmd;
+  }
+  // Reversing, the path's curvature is the opposite of the turn rate's sign.
+  const double turn = backing_up ? std::clamp(curvature, -0.6, 0.6) : curvature;
+  const double speed = backing_up ? config_.back_up_speed_mps : std::max(0.1, v);
+  const std::optional<Arc> arc = CheckedArc(Rigid2d(xy, yaw), backing_up ? -turn : turn, backing_up ? -speed : speed, now);
+  if (!arc) {
+    if (backing_up) back_up_until_ = now;  // stop backing up
+    return cmd;                            // stop; a recovery backs up when the stop lasts
+  }
   if (backing_up) {
     // Reverse, turning the heading towards the look-ahead point.
     cmd.linear_mps = -config_.back_up_speed_mps;
-    cmd.angular_radps = config_.back_up_speed_mps * std::clamp(curvature, -0.6, 0.6);
+    cmd.angular_radps = config_.back_up_speed_mps * turn;
   } else {
-    cmd.linear_mps = wait ? 0.0 : std::max(0.1, v);
-    cmd.angular_radps = (wait ? 0.1 : cmd.linear_mps) * curvature;
+    cmd.linear_mps = arc->speed_mps;
+    cmd.angular_radps = arc->speed_mps * arc->curvature;
   }
   return cmd;
 }

@@ -7,8 +7,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
+#include "robot/robot_spec.h"
 #include "stack/common/config.h"
 #include "stack/common/random.h"
 #include "stack/common/rigid_transform.h"
@@ -30,9 +32,11 @@ struct RouteDriverConfig {
   double max_dodge_m = 0.7;            // furthest the driver moves off the path to pass something
   double max_lateral_accel_mps2 = 0.4; // speed limit in turns: v^2 * curvature (a trike tips easily)
   double stuck_after_s = 15.0;         // no progress for this long starts a recovery
-  double back_up_s = 3.0;              // a recovery first backs up this long (unless waiting for a person)
+  double back_up_s = 3.0;              // a recovery first backs up this long (unless waiting for a walker)
   double back_up_speed_mps = 0.3;
   double wide_dodge_m = 1.0;           // furthest off the path when recovering (within the sidewalk)
+  double check_margin_m = 0.05;        // kept between the footprint and anything seen, on the arc about to be driven
+  double check_ahead_s = 1.5;          // that arc's length in time at the speed driven (at least 0.3 m)
 
   template <class A>
   void Visit(A& a) {
@@ -50,6 +54,8 @@ struct RouteDriverConfig {
     a("back_up_s", back_up_s, {0.0, 30.0});
     a("back_up_speed_mps", back_up_speed_mps, {0.05, 1.0});
     a("wide_dodge_m", wide_dodge_m, {0.0, 3.0});
+    a("check_margin_m", check_margin_m, {0.0, 0.5});
+    a("check_ahead_s", check_ahead_s, {0.0, 10.0});
   }
 };
 
@@ -64,21 +70,43 @@ struct DrivePath {
   Rigid2d StartPose() const;
 };
 
+// What the driver knows of the robot it drives: the footprint, a rectangle in the base frame from
+// rear_m behind the origin to front_m ahead of it and half_width_m to either side; the tightest
+// turn it makes (0: turns on the spot); how long it takes to follow a new command.
+struct DrivenRobot {
+  double front_m = 0.35;
+  double rear_m = 0.35;
+  double half_width_m = 0.35;
+  double min_turn_radius_m = 0.0;
+  double response_time_s = 0.0;
+};
+// As the collision monitor sees a robot's base (a tricycle's origin is on its rear axle).
+DrivenRobot DrivenRobotOf(const robot::BaseSpec& base);
+
 // The loop of a world (counter-clockwise, or clockwise when reversed).
 DrivePath LoopPath(const worlds::World& world, int laps, bool reverse);
 // The shortest open route between two destinations (1-based numbers, or names); throws
 // InputError for an unknown destination or when no route connects them.
 DrivePath DestinationPath(const worlds::World& world, const std::string& from, const std::string& to);
 
-// The driver sees what a person would: the poles, benches and bikes on the sidewalk and the
-// pedestrians where they are now, and steers around them within max_dodge_m of the path, or waits
-// for a pedestrian to clear. Without a world it only follows the path. Progress is watched: after
-// stuck_after_s without any, the driver backs up (when not waiting for a person) and raises its
-// recovery level, which widens the berth it may take (wide_dodge_m), shrinks the clearance it
-// insists on, and finally lets it squeeze past a person who does not move instead of waiting; the
-// level drops back once the driver is well past the place.
+// The driver sees what a person would: the poles, benches, bikes, posts, fences and facades along
+// the sidewalk and the pedestrians where they are now, and steers around them within max_dodge_m of
+// the path, or waits for a pedestrian to clear. Before each command it sweeps the robot's footprint
+// along the path it is about to drive for check_ahead_s (a long robot's nose swings out in a
+// swerve): where that comes closer than check_margin_m to anything but a walking pedestrian (who is
+// left to the dodge and the wait), it slows down, or takes the nearest curvature that does not
+// (a small correction that stays on the sidewalk), and stops when there is none. Without a world it
+// only follows the path. Progress is watched: after stuck_after_s without any, the driver backs up
+// (when not waiting for a walker, who will clear) and raises its recovery level, which widens the
+// berth it may take (wide_dodge_m), shrinks the clearance it insists on, and finally lets it squeeze
+// past a person who does not move instead of waiting; the level drops back once the driver is well
+// past the place.
 class RouteDriver {
  public:
+  RouteDriver(DrivePath path, const RouteDriverConfig& config, RandomStream random, const worlds::World* world,
+              const DrivenRobot& robot);
+  // Knowing only the robot's half width (m): the footprint is taken as a square about the base
+  // origin, so a long robot's nose goes unchecked; pass DrivenRobotOf(base) where the base is known.
   RouteDriver(DrivePath path, const RouteDriverConfig& config, RandomStream random, const worlds::World* world = nullptr,
               double half_width_m = 0.35);
 
@@ -91,6 +119,7 @@ class RouteDriver {
   int recoveries() const { return recoveries_; }           // times progress stalled and was recovered
   int recovery_level() const { return level_; }            // 0 normal, up to kMaxLevel
   bool waiting() const { return waiting_; }                // stopped for a pedestrian at the last call
+  bool checked() const { return checked_; }                // the footprint check changed the last command
 
   static constexpr int kMaxLevel = 3;
 
@@ -98,8 +127,34 @@ class RouteDriver {
   double Curvature(double s) const;  // heading change per metre around s
   // The sideways offset from the path that passes everything ahead with clearance, nearest
   // `wanted` and, less strongly, `current` (so a dodge holds its side); sets *wait when only a
-  // pedestrian blocks every offset.
-  double ClearOffset(const Eigen::Vector2d& xy, double t_s, double wanted, double current, bool* wait) const;
+  // pedestrian blocks every offset, and *walker when one of those is walking.
+  double ClearOffset(const Eigen::Vector2d& xy, double t_s, double wanted, double current, bool* wait, bool* walker) const;
+  // What the footprint check looks at near the robot: circles (static scenery, standing pedestrians),
+  // building footprints, and walls (fences, shop windows) as segments.
+  struct Wall {
+    Eigen::Vector2d a, b;
+  };
+  struct Nearby {
+    std::vector<worlds::FootprintCircle> circles;
+    std::vector<worlds::AlignedBox2d> boxes;
+    std::vector<Wall> walls;
+  };
+  Nearby SceneryNear(const Eigen::Vector2d& xy, double t_s, double radius_m) const;
+  // Smallest distance from the footprint at `map_from_base` to anything in `near` (m; 0 touching).
+  double Clearance(const Rigid2d& map_from_base, const Nearby& near) const;
+  // Smallest clearance along the path driven length_m from the pose (negative: backwards) when the
+  // curvature (1/m) goes from k_now to k over lag_m (first order), sampled every 0.1 m; *end, when
+  // given, is where the base origin ends up.
+  double ArcClearance(const Rigid2d& map_from_base, double k_now, double k, double lag_m, double length_m,
+                      const Nearby& near, Eigen::Vector2d* end = nullptr) const;
+  // The footprint check: curvature `k` (1/m, of the path driven) at `speed_mps` (< 0 backing up)
+  // when the footprint swept along it keeps check_margin_m from everything seen; else (forwards
+  // only; sets checked_) the same curvature slower, or the nearest one that passes within
+  // kMaxCorrection and stays on the sidewalk, slowed; nullopt when none does.
+  struct Arc {
+    double curvature, speed_mps;
+  };
+  std::optional<Arc> CheckedArc(const Rigid2d& map_from_base, double k, double speed_mps, double t_s);
   // The path's unit normal (to the left), from a tangent smoothed over +-1 m so that offset paths
   // round the path's corners.
   Eigen::Vector2d SmoothNormal(double s) const;
@@ -116,6 +171,13 @@ class RouteDriver {
   double dodge_ = 0.0;  // current sideways offset added to the wander
   bool done_ = false;
   bool waiting_ = false;
+  bool waiting_for_walker_ = false;
+  bool checked_ = false;
+  // The pose at the last call, and the speed (m/s) and curvature (1/m) driven since.
+  Eigen::Vector2d last_xy_ = Eigen::Vector2d::Zero();
+  double last_yaw_ = 0.0;
+  bool have_last_ = false;
+  double speed_now_ = 0.0, k_now_ = 0.0;
   // Progress watch and recovery.
   double mark_s_ = 0.0, mark_t_ = 0.0;  // the last time progress was made, and where
   double back_up_until_ = -1.0;         // backing up until this time
@@ -123,9 +185,10 @@ class RouteDriver {
   double level_s_ = 0.0;                // where the level was last raised
   int recoveries_ = 0;
   const worlds::World* world_ = nullptr;
-  double half_width_ = 0.35;
+  DrivenRobot robot_;  // what the driver knows of the robot
   double room_ = 1e9;  // from the path to the sidewalk's edge on either side
-  std::vector<worlds::FootprintCircle> obstacles_;
+  std::vector<worlds::FootprintCircle> obstacles_;  // static: poles, benches, bikes, thin posts
+  std::vector<Wall> walls_;                         // fences and shop windows, as segments
 };
 
 }  // namespace sws::sim

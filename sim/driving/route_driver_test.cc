@@ -113,7 +113,7 @@ TEST(RouteDriver, TheTrikeTakesCornersAfterADodgeUpright) {
   const robot::RobotSpec trike = robot::LoadRobotSpec(robot::RobotSpecPath("trike"));
   const DrivePath path = LoopPath(w, 1, false);
   Simulation sim(w, trike, path.StartPose());
-  RouteDriver driver(path, RouteDriverConfig{}, RandomStream(6, "driver"), &w, trike.base.width_m / 2);
+  RouteDriver driver(path, RouteDriverConfig{}, RandomStream(6, "driver"), &w, DrivenRobotOf(trike.base));
   CollisionMonitor monitor(w, trike.base);
   double lowest_up = 1, worst = 0;
   while (!driver.done() && sim.time().seconds() < 600) {
@@ -132,7 +132,9 @@ TEST(RouteDriver, TheTrikeTakesCornersAfterADodgeUpright) {
 }
 
 // A person standing still on the loop path, 12 m from the start, too wide to pass within
-// max_dodge_m with clearance: without recovery the driver would wait for her for ever.
+// max_dodge_m with clearance: without recovery the driver would wait for her for ever. Passing her,
+// the trike (0.85 m wide, its nose 1.5 m ahead of the rear axle) has about 0.15 m to spare between
+// her and the fence at the property line: swerving out, its nose must not swing into the fence.
 TEST(RouteDriver, PassesAStandingPedestrianWhoBlocksEveryDodge) {
   worlds::World w = World("tiny");
   const auto standing = std::find_if(w.pedestrians.begin(), w.pedestrians.end(), [](const worlds::Pedestrian& p) { return !p.walking; });
@@ -155,7 +157,7 @@ TEST(RouteDriver, PassesAStandingPedestrianWhoBlocksEveryDodge) {
     const robot::RobotSpec robot = robot::LoadRobotSpec(robot::RobotSpecPath(robot_name));
     const DrivePath path = LoopPath(w, 1, false);
     Simulation sim(w, robot, path.StartPose());
-    RouteDriver driver(path, config, RandomStream(5, "driver"), &w, robot.base.width_m / 2);
+    RouteDriver driver(path, config, RandomStream(5, "driver"), &w, DrivenRobotOf(robot.base));
     CollisionMonitor monitor(w, robot.base);
     Outcome o;
     while (driver.progress_m() < 25 && sim.time().seconds() < 120) {
@@ -183,10 +185,28 @@ TEST(RouteDriver, PassesAStandingPedestrianWhoBlocksEveryDodge) {
     EXPECT_GE(passed.progress_m, 25.0) << "a driver who recovers passes her with a wider berth";
     EXPECT_GE(passed.recoveries, 1);
     EXPECT_EQ(passed.contacts, 0);
-    // Known defect (issue note): the 0.85 m trike, passing her on this 2.5 m sidewalk, brushes a
-    // fence post at the property line with its body; the chair passes clear of everything.
-    EXPECT_LE(passed.scenery, std::string(robot) == "trike" ? 1 : 0) << passed.scenery_hit;
+    EXPECT_EQ(passed.scenery, 0) << passed.scenery_hit;
   }
+}
+
+// The footprint the driver checks: the base's length and width about its origin, which on a
+// tricycle is the rear axle.
+TEST(RouteDriver, KnowsTheFootprintOfTheRobotItDrives) {
+  for (const char* name : {"wheelchair", "trike"}) {
+    SCOPED_TRACE(name);
+    const robot::BaseSpec base = robot::LoadRobotSpec(robot::RobotSpecPath(name)).base;
+    const DrivenRobot r = DrivenRobotOf(base);
+    EXPECT_DOUBLE_EQ(r.front_m + r.rear_m, base.length_m);
+    EXPECT_DOUBLE_EQ(2 * r.half_width_m, base.width_m);
+    EXPECT_DOUBLE_EQ(r.response_time_s, base.response_time_s);
+  }
+  const robot::BaseSpec trike = robot::LoadRobotSpec(robot::RobotSpecPath("trike")).base;
+  const DrivenRobot t = DrivenRobotOf(trike);
+  // The rear axle is near the back (the nose reaches 1.5 m ahead of it, the tail 0.4 m behind),
+  // and the steering turns it about a centre wheelbase / tan(max steer) to the side.
+  EXPECT_GT(t.front_m, 3 * t.rear_m);
+  EXPECT_NEAR(t.min_turn_radius_m * std::tan(trike.max_steer_rad), trike.wheelbase_m, 1e-12);
+  EXPECT_EQ(DrivenRobotOf(robot::LoadRobotSpec(robot::RobotSpecPath("wheelchair")).base).min_turn_radius_m, 0.0);
 }
 
 TEST(RouteDriver, UnknownDestinationsAndMissingRoutesAreInputErrors) {
