@@ -57,7 +57,7 @@ RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, 
   robot::SimBackend backend(world, robot, path.StartPose(), o.seed, o.simulation);
   backend.SetTap(&recorder);
   backend.SetQueueing(false);  // the recorder has every message; nothing reads the drivers
-  sim::RouteDriver driver(path, o.driver, RandomStream(o.seed, "route_driver"), &world, robot.base.width_m / 2);
+  sim::RouteDriver driver(path, o.driver, RandomStream(o.seed, "route_driver"), &world, sim::DrivenRobotOf(robot.base));
   const Duration control_period = Duration::Seconds(1.0 / o.control_rate_hz);
   sim::CollisionMonitor collisions(world, robot.base);
   RecordResult result;

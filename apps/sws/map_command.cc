@@ -91,7 +91,7 @@ void RunBuild(const BuildOptions& o) {
   io::Json segmentation = {{"scans", s.scans},          {"windows", s.windows},
                            {"points", s.points},        {"clusters", s.clusters},
                            {"verdicts", s.verdicts},    {"edge_rejected", s.edge_rejected},
-                           {"wall_rejected", s.wall_rejected},
+                           {"wall_rejected", s.wall_rejected}, {"stems", s.stems},
                            {"duplicates", s.duplicates}, {"candidates", r.candidates.size()},
                            {"stage_s", {{"register", Round(s.register_s, 1e-3)},
                                         {"ground", Round(s.ground_s, 1e-3)},
@@ -183,8 +183,8 @@ void RunBuild(const BuildOptions& o) {
   std::printf("map %s -> %s/\n", o.log_file.c_str(), o.out_dir.c_str());
   std::printf("  trajectory %.1f m over %.1f s, pose error vs ground truth %.2f m RMS (max %.2f)\n",
               r.poses.track.LengthM(), r.log_duration_s, r.pose_rmse_m, r.pose_max_error_m);
-  std::printf("  %d windows, %d clusters, %zu candidates (edge-rejected %d, duplicates %d)\n", s.windows, s.clusters,
-              r.candidates.size(), s.edge_rejected, s.duplicates);
+  std::printf("  %d windows, %d clusters, %zu candidates (edge-rejected %d, wall-rejected %d, stems %d, duplicates %d)\n",
+              s.windows, s.clusters, r.candidates.size(), s.edge_rejected, s.wall_rejected, s.stems, s.duplicates);
   std::printf("  landmarks: v1 %zu, v2 %zu (refinement: %s)\n", r.v1.size(), r.v2.size(), r.refinement.c_str());
   std::printf("  route: %zu nodes, %zu edges, %zu crossings (%d suggested, %d removed, %d annotated), %s\n",
               r.route.nodes.size(), r.route.edges.size(), r.route.crossings.size(), r.route.suggested_crossings,

@@ -51,6 +51,7 @@ LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& input, cons
     Landmark* same = nullptr;
     for (Landmark& l : map)
       if ((l.position_m - e.mean).norm() < config.merge_radius_m &&
+          std::abs(l.signature_m - c->signature_m) <= config.merge_max_signature_difference_m &&
           (!same || (l.position_m - e.mean).norm() < (same->position_m - e.mean).norm()))
         same = &l;
     const int index = static_cast<int>(c - input.data());

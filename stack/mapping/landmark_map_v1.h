@@ -18,6 +18,9 @@ struct LandmarkMapV1Config {
   // axis along the line of sight; move it back.
   bool correct_half_view_centroid = true;
   double merge_radius_m = 0.5;      // candidates from both lidars or both ends of a loop this close are one landmark
+  // ... when their signatures differ by at most this much (the signature's scatter for one pole
+  // is under 1 cm): a street sign 0.45 m from a lamp post stays a landmark of its own.
+  double merge_max_signature_difference_m = 0.04;
 
   template <class A>
   void Visit(A& a) {
@@ -25,6 +28,7 @@ struct LandmarkMapV1Config {
     a("bearing_sigma_rad", bearing_sigma_rad, {0.0, 1.0});
     a("correct_half_view_centroid", correct_half_view_centroid);
     a("merge_radius_m", merge_radius_m, {0.0, 10.0});
+    a("merge_max_signature_difference_m", merge_max_signature_difference_m, {0.0, 10.0});
   }
 };
 

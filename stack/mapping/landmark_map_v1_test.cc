@@ -44,10 +44,10 @@ TEST(LandmarkMapV1, Equation13MatchesMonteCarlo) {
 
 TEST(LandmarkMapV1, MergesSightingsOfOnePoleAndKeepsNeighboursApart) {
   std::vector<LandmarkCandidate> candidates;
-  auto add = [&](double x, double y, double t) {
+  auto add = [&](double x, double y, double t, double signature = 0.1) {
     LandmarkCandidate c;
     c.centroid_m = {x, y, 0.8};
-    c.signature_m = 0.1;
+    c.signature_m = signature;
     c.pose.stamp = Time::FromSeconds(t);
     c.pose.state << 0, 0, 0, 0, 0;
     c.pose.covariance = TrikePoseEkf::Covariance::Identity() * 0.01;
@@ -57,10 +57,13 @@ TEST(LandmarkMapV1, MergesSightingsOfOnePoleAndKeepsNeighboursApart) {
   add(3.0, 1.0, 1.0);
   add(3.1, 1.05, 2.0);  // the same pole from the other lidar or the next pass
   add(6.0, 1.0, 3.0);   // another pole 3 m on
+  add(3.0, 1.45, 4.0, 0.03);  // a street sign 0.45 m from the first pole: its own landmark
   LandmarkMapV1Config config;
   config.correct_half_view_centroid = false;
   const LandmarkMap map = BuildLandmarkMapV1(candidates, config);
-  ASSERT_EQ(map.size(), 2u);
+  ASSERT_EQ(map.size(), 3u);
+  EXPECT_NEAR(map[2].signature_m, 0.03, 1e-9);
+  EXPECT_NEAR(map[2].position_m.y(), 1.45, 1e-6);
   EXPECT_EQ(map[0].observations, 2);
   EXPECT_NEAR(map[0].position_m.x(), 3.05, 0.03);
   EXPECT_EQ(map[1].observations, 1);

@@ -19,6 +19,7 @@ void SegmentationStats::Add(const SegmentationStats& o) {
   edge_rejected += o.edge_rejected;
   wall_rejected += o.wall_rejected;
   duplicates += o.duplicates;
+  stems += o.stems;
   register_s += o.register_s;
   ground_s += o.ground_s;
   cluster_s += o.cluster_s;
@@ -69,10 +70,61 @@ RegisteredScan Register(const msgs::LaserScan& scan, const PoseTrack& track, con
 struct WindowCluster {
   perception::Cluster indices;
   Eigen::Vector2d centroid_xy;
-  int first_scan = 0, last_scan = 0;  // within the window
 };
 
+std::vector<perception::Cluster> Clusters(const perception::Points3& points, const LandmarkSegmentationConfig& config) {
+  return config.voxel_clustering ? perception::EuclideanClustersVoxel(points, config.clustering)
+                                 : perception::EuclideanClustersPcl(points, config.clustering);
+}
+
+
 }  // namespace
+
+std::vector<perception::Cluster> PoleColumns(const perception::Points3& points, const perception::Cluster& cluster,
+                                             const perception::GroundPlane& plane,
+                                             const LandmarkSegmentationConfig& config, const Eigen::Vector2d& viewpoint_xy) {
+  perception::Points3 band;
+  for (int i : cluster)
+    if (plane.HeightOf(points[i]) >= config.stem_band_bottom_m) band.push_back(points[i]);
+  if (static_cast<int>(band.size()) < config.gates.min_points) return {};
+  struct Stem {
+    Eigen::Vector2f axis;
+    float radius;
+  };
+  // Width of the part's points within stem_taper_band_m of its bottom (top = false) or top.
+  const auto end_width = [&](const perception::Cluster& part, double bottom, double top, bool at_top) {
+    perception::Cluster end;
+    for (int i : part)
+      if (at_top ? band[i].z() >= top - config.stem_taper_band_m : band[i].z() <= bottom + config.stem_taper_band_m)
+        end.push_back(i);
+    return perception::DescribeCluster(band, end, viewpoint_xy).width_m;
+  };
+  std::vector<Stem> stems;
+  for (const perception::Cluster& part : Clusters(band, config)) {
+    const perception::ClusterShape shape = perception::DescribeCluster(band, part, viewpoint_xy);
+    const perception::GateVerdict v = perception::CheckPoleGates(shape, config.gates);
+    if (v == perception::GateVerdict::kTooFewPoints || v == perception::GateVerdict::kTooShort) continue;
+    if (v != perception::GateVerdict::kPole) return {};
+    // A pole keeps its width to the top of the band; a person's head is half their shoulders.
+    const double top = shape.bottom_z_m + shape.height_m;
+    if (end_width(part, shape.bottom_z_m, top, true) < config.stem_min_taper * end_width(part, shape.bottom_z_m, top, false))
+      continue;
+    Eigen::Vector2f axis = Eigen::Vector2f::Zero();
+    for (int i : part) axis += band[i].head<2>();
+    axis /= static_cast<float>(part.size());
+    float radius = 0;
+    for (int i : part) radius = std::max(radius, (band[i].head<2>() - axis).norm());
+    stems.push_back({axis, radius + static_cast<float>(config.stem_column_margin_m)});
+  }
+  std::vector<perception::Cluster> columns;
+  for (const Stem& s : stems) {
+    perception::Cluster column;
+    for (int i : cluster)
+      if ((points[i].head<2>() - s.axis).norm() <= s.radius) column.push_back(i);
+    columns.push_back(std::move(column));
+  }
+  return columns;
+}
 
 std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const std::string& stream,
                                                 const PoseTrack& track, const TrikeGeometry& geometry,
@@ -108,9 +160,7 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const 
     }
     stats.ground_s += Since(t0);
     t0 = Clock::now();
-    const std::vector<perception::Cluster> raw = config.voxel_clustering
-                                                     ? perception::EuclideanClustersVoxel(above, config.clustering)
-                                                     : perception::EuclideanClustersPcl(above, config.clustering);
+    const std::vector<perception::Cluster> raw = Clusters(above, config);
     // Merge clusters whose xy centroids are within merge_radius_m (a lamp post split by a band of
     // dropouts is one pole).
     std::vector<WindowCluster> clusters;
@@ -122,7 +172,7 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const 
       for (WindowCluster& w : clusters)
         if ((w.centroid_xy - centroid).norm() < config.merge_radius_m) into = &w;
       if (!into) {
-        clusters.push_back({c, centroid, 0, 0});
+        clusters.push_back({c, centroid});
       } else {
         const double wa = static_cast<double>(into->indices.size()), wb = static_cast<double>(c.size());
         into->centroid_xy = (into->centroid_xy * wa + centroid * wb) / (wa + wb);
@@ -143,50 +193,53 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const 
       }
       if ((hi - lo).head<2>().norm() >= config.wall_min_extent_m && hi.z() - lo.z() >= config.wall_min_height_m) walls.push_back(&w);
     }
-    // Whether a wall has a point within wall_clearance_m of xy (a mullion in front of its glass).
-    const auto against_wall = [&](const WindowCluster& self, const Eigen::Vector2d& xy) {
+    // Whether a wall other than `exclude` has a point within wall_clearance_m of xy (a mullion in
+    // front of its glass).
+    const auto against_wall = [&](const WindowCluster* exclude, const Eigen::Vector2d& xy) {
       const float r2 = static_cast<float>(config.wall_clearance_m * config.wall_clearance_m);
       for (const WindowCluster* w : walls) {
-        if (w == &self) continue;
+        if (w == exclude) continue;
         for (int i : w->indices)
           if ((above[i].head<2>() - xy.cast<float>()).squaredNorm() < r2) return true;
       }
       return false;
     };
     const int last_scan = static_cast<int>(scans.size()) - 1;
-    for (WindowCluster& w : clusters) {
-      std::sort(w.indices.begin(), w.indices.end());
-      w.first_scan = last_scan;
-      w.last_scan = 0;
-      for (int i : w.indices) {
-        w.first_scan = std::min(w.first_scan, above_scan[i]);
-        w.last_scan = std::max(w.last_scan, above_scan[i]);
+    // Gates, window edge and wall for the points `indices` (ascending) of cluster `parent`; an
+    // accepted pole becomes a candidate. Returns the gate verdict.
+    const auto evaluate = [&](const WindowCluster& parent, const perception::Cluster& indices, bool stem) {
+      int first = last_scan, last = 0;
+      for (int i : indices) {
+        first = std::min(first, above_scan[i]);
+        last = std::max(last, above_scan[i]);
       }
       // The scan in the middle of the cluster fixes the pose it was seen from.
-      const int mid_scan = (w.first_scan + w.last_scan) / 2;
-      const PoseSample pose = track.At(scans[static_cast<size_t>(mid_scan)].stamp);
+      const PoseSample pose = track.At(scans[static_cast<size_t>((first + last) / 2)].stamp);
       const Eigen::Vector2d sensor_xy = (pose.MapFromBase() * base_from_sensor.translation()).head<2>();
-      const perception::ClusterShape shape = perception::DescribeCluster(above, w.indices, sensor_xy);
+      const perception::ClusterShape shape = perception::DescribeCluster(above, indices, sensor_xy);
       const perception::GateVerdict verdict = perception::CheckPoleGates(shape, config.gates);
-      const bool at_edge = w.first_scan < config.edge_scans || w.last_scan > last_scan - config.edge_scans;
+      const bool at_edge = first < config.edge_scans || last > last_scan - config.edge_scans;
       const bool at_wall = config.reject_at_wall && verdict == perception::GateVerdict::kPole && !at_edge &&
-                           against_wall(w, shape.centroid.head<2>());
-      if (stats.trace && shape.height_m > 0.3)
+                           against_wall(&parent, shape.centroid.head<2>());
+      const bool at_edge_rejected = config.reject_window_edges && at_edge;
+      if (stats.trace && shape.height_m > 0.3 && (!stem || verdict == perception::GateVerdict::kPole))
         stats.trace->push_back({shape.centroid, stream, window_index,
-                                at_edge && config.reject_window_edges ? "window_edge"
-                                : at_wall                             ? "at_wall"
-                                                                      : std::string(perception::GateVerdictName(verdict)),
+                                at_edge_rejected ? "window_edge"
+                                : at_wall        ? "at_wall"
+                                : stem           ? "stem"
+                                                 : std::string(perception::GateVerdictName(verdict)),
                                 shape});
-      if (config.reject_window_edges && at_edge) {
+      if (at_edge_rejected) {
         if (verdict == perception::GateVerdict::kPole) ++stats.edge_rejected;
-        continue;
+        return verdict;
       }
       if (at_wall) {
         ++stats.wall_rejected;
-        continue;
+        return verdict;
       }
-      ++stats.verdicts[std::string(perception::GateVerdictName(verdict))];
-      if (verdict != perception::GateVerdict::kPole) continue;
+      if (!stem) ++stats.verdicts[std::string(perception::GateVerdictName(verdict))];
+      if (verdict != perception::GateVerdict::kPole) return verdict;
+      if (stem) ++stats.stems;
       LandmarkCandidate c;
       c.centroid_m = shape.centroid;
       c.signature_m = shape.signature_m;
@@ -197,19 +250,22 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const 
       c.window = window_index;
       // A candidate already found in the previous, overlapping window is the same landmark:
       // keep the view with more points.
-      bool duplicate = false;
       for (auto it = candidates.rbegin(); it != candidates.rend() && it->window >= window_index - 1; ++it) {
         if ((it->centroid_m.head<2>() - c.centroid_m.head<2>()).norm() < config.duplicate_radius_m) {
           if (c.shape.points > it->shape.points) *it = c;
-          duplicate = true;
-          break;
+          ++stats.duplicates;
+          return verdict;
         }
       }
-      if (duplicate) {
-        ++stats.duplicates;
-      } else {
-        candidates.push_back(c);
-      }
+      candidates.push_back(c);
+      return verdict;
+    };
+    for (WindowCluster& w : clusters) {
+      std::sort(w.indices.begin(), w.indices.end());
+      if (evaluate(w, w.indices, false) == perception::GateVerdict::kPole || !config.recover_stems || !plane) continue;
+      const Eigen::Vector2d viewpoint = (track.At(scans[scans.size() / 2].stamp).MapFromBase() * base_from_sensor.translation()).head<2>();
+      for (const perception::Cluster& column : PoleColumns(above, w.indices, *plane, config, viewpoint))
+        evaluate(w, column, true);
     }
     stats.gates_s += Since(t0);
     ++window_index;

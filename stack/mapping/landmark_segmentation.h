@@ -43,6 +43,16 @@ struct LandmarkSegmentationConfig {
   double wall_clearance_m = 0.7;
   double wall_min_extent_m = 1.0;
   double wall_min_height_m = 1.2;
+  // A cluster that fails the gates is searched for poles whose foot is cluttered (a chained
+  // bike, a bench against a pole): its part above stem_band_bottom_m (over bikes, benches, bins
+  // and hydrants) is clustered again, and the cluster's points under each pole-shaped part (its
+  // radius plus stem_column_margin_m) are gated as a pole of their own.
+  bool recover_stems = true;
+  double stem_band_bottom_m = 1.1;
+  double stem_column_margin_m = 0.05;
+  // A stem is as wide within stem_taper_band_m of its top as of its bottom, to within this ratio.
+  double stem_min_taper = 0.7;
+  double stem_taper_band_m = 0.15;
   bool voxel_clustering = true;       // false: PCL's EuclideanClusterExtraction (same clusters)
 
   template <class A>
@@ -61,6 +71,11 @@ struct LandmarkSegmentationConfig {
     a("wall_clearance_m", wall_clearance_m, {0.0, 10.0});
     a("wall_min_extent_m", wall_min_extent_m, {0.0, 100.0});
     a("wall_min_height_m", wall_min_height_m, {0.0, 100.0});
+    a("recover_stems", recover_stems);
+    a("stem_band_bottom_m", stem_band_bottom_m, {0.0, 10.0});
+    a("stem_column_margin_m", stem_column_margin_m, {0.0, 1.0});
+    a("stem_min_taper", stem_min_taper, {0.0, 1.0});
+    a("stem_taper_band_m", stem_taper_band_m, {0.01, 10.0});
     a("voxel_clustering", voxel_clustering);
   }
 };
@@ -80,7 +95,7 @@ struct ClusterTrace {
   Eigen::Vector3d centroid_m;
   std::string sensor;
   int window = 0;
-  std::string verdict;  // a GateVerdictName, or "window_edge"
+  std::string verdict;  // a GateVerdictName, "window_edge", "at_wall", or "stem" (a recovered pole)
   perception::ClusterShape shape;
 };
 
@@ -93,10 +108,21 @@ struct SegmentationStats {
   int edge_rejected = 0;        // pole-like clusters touching a window edge
   int wall_rejected = 0;        // pole-like clusters against a wall
   int duplicates = 0;           // candidates dropped as seen in an overlapping window
+  int stems = 0;                // candidates recovered from a cluttered cluster (recover_stems)
   double register_s = 0, ground_s = 0, cluster_s = 0, gates_s = 0;  // wall time per stage
   std::vector<ClusterTrace>* trace = nullptr;  // when set, every cluster is recorded
   void Add(const SegmentationStats& o);
 };
+
+// The poles standing in a cluster that failed the gates because clutter at their foot joined
+// them to it (a bike chained to a lamp post and the tree beside it): the cluster's points at
+// least stem_band_bottom_m above the ground are clustered again, and each part that passes the
+// gates and keeps its width to its top (unlike a person's upper body) is a stem. Returns, per stem, the cluster's points (all heights) within the stem's
+// radius plus stem_column_margin_m of its axis, ascending. None when a part of that upper band is
+// neither pole-shaped nor too small to matter (a wall behind glass).
+std::vector<perception::Cluster> PoleColumns(const perception::Points3& points, const perception::Cluster& cluster,
+                                             const perception::GroundPlane& plane,
+                                             const LandmarkSegmentationConfig& config, const Eigen::Vector2d& viewpoint_xy);
 
 // Candidates from one side lidar stream, in time order.
 std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const std::string& stream,

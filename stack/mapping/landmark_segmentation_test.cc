@@ -1,0 +1,75 @@
+#include "stack/mapping/landmark_segmentation.h"
+
+#include <gtest/gtest.h>
+
+#include "stack/common/random.h"
+#include "stack/perception/synthetic_clouds.h"
+
+namespace sws::mapping {
+namespace {
+
+using perception::AddHalfSeenCylinder;
+using perception::All;
+using perception::CheckPoleGates;
+using perception::DescribeCluster;
+using perception::GateVerdict;
+using perception::Points3;
+
+// A bike parallel to the curb (y = y0), its tubes and wheels seen from the side: frame points in
+// a band 0.1-1.0 m high along 1.7 m of x, centred at x0.
+void AddBike(Points3& points, RandomStream& random, double x0, double y0) {
+  for (double x = x0 - 0.85; x <= x0 + 0.85; x += 0.015)
+    for (double z = 0.1; z <= 1.0; z += 0.06) points.emplace_back(x, y0 + random.Normal(0, 0.01), z);
+}
+
+TEST(PoleColumns, FindThePolesABikeJoinsIntoOneCluster) {
+  RandomStream random(31, "bike");
+  Points3 points;
+  // Lamp post at x = 0 and a tree 0.62 m on, both 2.0 m from the lidar; the bike leans on the
+  // sidewalk side of the lamp post, touching both (the world's chained bike).
+  AddHalfSeenCylinder(points, random, 0.0, 2.0, 0.10, 0.06, 1.9);
+  AddHalfSeenCylinder(points, random, 0.62, 2.0, 0.115, 0.06, 1.9);
+  AddBike(points, random, 0.1, 1.85);
+  const perception::Cluster everything = All(points);
+  ASSERT_NE(CheckPoleGates(DescribeCluster(points, everything, {0, 0}), {}), GateVerdict::kPole)
+      << "the bike makes the whole cluster fail the gates";
+
+  const LandmarkSegmentationConfig config;
+  const perception::GroundPlane ground;  // z = 0
+  const std::vector<perception::Cluster> columns = PoleColumns(points, everything, ground, config, {0, 0});
+  ASSERT_EQ(columns.size(), 2u);
+  std::vector<double> xs;
+  for (const perception::Cluster& column : columns) {
+    const perception::ClusterShape shape = DescribeCluster(points, column, {0, 0});
+    EXPECT_EQ(CheckPoleGates(shape, config.gates), GateVerdict::kPole);
+    xs.push_back(shape.centroid.x());
+  }
+  std::sort(xs.begin(), xs.end());
+  // The bike's points inside a column pull its centroid by at most a few centimetres.
+  EXPECT_NEAR(xs[0], 0.0, 0.04);
+  EXPECT_NEAR(xs[1], 0.62, 0.04);
+}
+
+TEST(PoleColumns, FindNoPoleInAWallOrAPersonBesideABench) {
+  RandomStream random(32, "clutter");
+  const LandmarkSegmentationConfig config;
+  const perception::GroundPlane ground;
+
+  Points3 wall;  // a facade with a mullion in front of it, joined at the foot by a sill
+  for (double x = -1.5; x <= 1.5; x += 0.015)
+    for (double z = 0.06; z <= 1.9; z += 0.03) wall.emplace_back(x, 4.0 + random.Normal(0, 0.01), z);
+  AddHalfSeenCylinder(wall, random, 0.0, 3.92, 0.04, 0.06, 1.9);
+  EXPECT_TRUE(PoleColumns(wall, All(wall), ground, config, {0, 0}).empty());
+
+  Points3 person;  // a person standing at the end of a bench
+  AddHalfSeenCylinder(person, random, 0.0, 2.5, 0.11, 0.06, 0.9);
+  AddHalfSeenCylinder(person, random, 0.0, 2.5, 0.22, 0.9, 1.58);
+  AddHalfSeenCylinder(person, random, 0.0, 2.5, 0.11, 1.58, 1.8);
+  for (double x = 0.2; x <= 2.0; x += 0.015)
+    for (double z = 0.4; z <= 0.9; z += 0.03) person.emplace_back(x, 2.4 + random.Normal(0, 0.01), z);
+  for (const perception::Cluster& column : PoleColumns(person, All(person), ground, config, {0, 0}))
+    EXPECT_NE(CheckPoleGates(DescribeCluster(person, column, {0, 0}), config.gates), GateVerdict::kPole);
+}
+
+}  // namespace
+}  // namespace sws::mapping
