@@ -88,7 +88,7 @@ void RunBuild(const BuildOptions& o) {
   io::Json stages = io::Json::object();
   for (const auto& [k, v] : r.stage_s) stages[k] = Round(v, 1e-3);
   const mapping::SegmentationStats& s = r.segmentation;
-  io::Json segmentation = {{"scans", s.scans},          {"windows", s.windows},
+  io::Json segmentation = {{"scans", s.scans},          {"slow_scans", s.slow_scans}, {"windows", s.windows},
                            {"points", s.points},        {"clusters", s.clusters},
                            {"verdicts", s.verdicts},    {"edge_rejected", s.edge_rejected},
                            {"wall_rejected", s.wall_rejected}, {"stems", s.stems},
@@ -164,7 +164,7 @@ void RunBuild(const BuildOptions& o) {
     io::Json features = io::Json::array();
     for (const mapping::ClusterTrace& c : trace)
       features.push_back(io::GeoJsonPoint(frame, c.centroid_m.head<2>(),
-                                          {{"verdict", c.verdict}, {"sensor", c.sensor}, {"window", c.window},
+                                          {{"verdict", c.verdict}, {"gates", c.gates}, {"sensor", c.sensor}, {"window", c.window},
                                            {"x_m", Round(c.centroid_m.x())}, {"y_m", Round(c.centroid_m.y())},
                                            {"points", c.shape.points}, {"height_m", Round(c.shape.height_m, 1e-3)},
                                            {"width_m", Round(c.shape.width_m, 1e-3)}, {"depth_m", Round(c.shape.depth_m, 1e-3)},

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <optional>
 
 #include "stack/common/angle.h"
 #include "stack/msgs/laser_scan.h"
@@ -20,6 +21,7 @@ void SegmentationStats::Add(const SegmentationStats& o) {
   wall_rejected += o.wall_rejected;
   duplicates += o.duplicates;
   stems += o.stems;
+  slow_scans += o.slow_scans;
   register_s += o.register_s;
   ground_s += o.ground_s;
   cluster_s += o.cluster_s;
@@ -223,12 +225,12 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const 
                            against_wall(&parent, shape.centroid.head<2>());
       const bool at_edge_rejected = config.reject_window_edges && at_edge;
       if (stats.trace && shape.height_m > 0.3 && (!stem || verdict == perception::GateVerdict::kPole))
-        stats.trace->push_back({shape.centroid, stream, window_index,
+        stats.trace->push_back({shape.centroid, pose, stream, window_index,
                                 at_edge_rejected ? "window_edge"
                                 : at_wall        ? "at_wall"
                                 : stem           ? "stem"
                                                  : std::string(perception::GateVerdictName(verdict)),
-                                shape});
+                                std::string(perception::GateVerdictName(verdict)), shape});
       if (at_edge_rejected) {
         if (verdict == perception::GateVerdict::kPole) ++stats.edge_rejected;
         return verdict;
@@ -274,11 +276,20 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const 
   io::LogCursor cursor = log.Iterate(stream);
   int since_window = 0;
   bool full_once = false;
+  std::optional<Eigen::Vector3d> last_sensor;
   while (std::optional<io::LogRecord> r = cursor.Next()) {
     const auto* scan = std::get_if<msgs::LaserScan>(&r->message);
     if (!scan) continue;
     ++stats.scans;
     if (!track.Covers(scan->stamp)) continue;  // before the first GPS fix or after the last tick
+    // A scan from where the last one was taken adds weight, not coverage: keep windows n scans of
+    // ground long however slowly the trike goes, so that a pole fits inside one of them.
+    const Eigen::Vector3d sensor = track.At(scan->stamp).MapFromBase() * base_from_sensor.translation();
+    if (last_sensor && (sensor - *last_sensor).norm() < config.min_scan_spacing_m) {
+      ++stats.slow_scans;
+      continue;
+    }
+    last_sensor = sensor;
     const auto t0 = Clock::now();
     scans.push_back(Register(*scan, track, base_from_sensor, config.max_horizontal_range_m));
     stats.points += static_cast<int64_t>(scans.back().points.size());

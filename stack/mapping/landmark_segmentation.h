@@ -23,6 +23,8 @@ namespace sws::mapping {
 
 struct LandmarkSegmentationConfig {
   int window_scans = 150;             // n: 2 s at 75 Hz, 1.5-3 m of sidewalk
+  // A scan taken less than this from the last one kept (slow or stopped) is skipped.
+  double min_scan_spacing_m = 0.01;
   double max_horizontal_range_m = 5.0;  // the sidewalk beside the trike, not across the street
   // The ground plane is fitted to points within this horizontal distance of the lidar: the
   // surface the trike rides on, not the street beyond the curb (which would leave the sidewalk
@@ -58,6 +60,7 @@ struct LandmarkSegmentationConfig {
   template <class A>
   void Visit(A& a) {
     a("window_scans", window_scans, {4, 100000});
+    a("min_scan_spacing_m", min_scan_spacing_m, {0.0, 1.0});
     a("max_horizontal_range_m", max_horizontal_range_m, {0.5, 100.0});
     a("ground_fit_range_m", ground_fit_range_m, {0.1, 100.0});
     a("ground", ground);
@@ -92,15 +95,18 @@ struct LandmarkCandidate {
 
 // Every cluster of every window with its verdict, for `sws map build --trace` (clusters.geojson).
 struct ClusterTrace {
-  Eigen::Vector3d centroid_m;
+  Eigen::Vector3d centroid_m;  // map frame
+  PoseSample pose;             // the trike when the cluster was scanned
   std::string sensor;
   int window = 0;
   std::string verdict;  // a GateVerdictName, "window_edge", "at_wall", or "stem" (a recovered pole)
+  std::string gates;    // the GateVerdictName alone
   perception::ClusterShape shape;
 };
 
 struct SegmentationStats {
   int scans = 0;
+  int slow_scans = 0;           // skipped: taken within min_scan_spacing_m of the last one kept
   int windows = 0;
   int64_t points = 0;           // registered points within range
   int clusters = 0;             // after merging

@@ -95,13 +95,25 @@ MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, 
     }
     r.anchor_fixes = static_cast<int>(fixes.size());
     TrikePoseEstimate again = EstimateTrikePoses(log, r.geometry, config.poses, streams, fixes);
-    // Move each candidate with the change of the pose it was seen from, and rebuild v1.
+    // Move each candidate (and traced cluster) with the change of the pose it was seen from, and
+    // rebuild v1.
+    const auto change_of = [&](const PoseSample& seen, PoseSample& now) {
+      now = again.track.At(seen.stamp);
+      return Rigid3d(now.MapFromBase() * seen.MapFromBase().inverse());
+    };
     for (LandmarkCandidate& c : r.candidates) {
-      const PoseSample now = again.track.At(c.pose.stamp);
-      const Rigid3d change = now.MapFromBase() * c.pose.MapFromBase().inverse();
+      PoseSample now;
+      const Rigid3d change = change_of(c.pose, now);
       c.centroid_m = change * c.centroid_m;
       c.sensor_xy = (change * Eigen::Vector3d(c.sensor_xy.x(), c.sensor_xy.y(), c.pose.state(2))).head<2>();
       c.pose = now;
+    }
+    if (trace) {
+      for (ClusterTrace& c : *trace) {
+        PoseSample now;
+        c.centroid_m = change_of(c.pose, now) * c.centroid_m;
+        c.pose = now;
+      }
     }
     r.poses = std::move(again);
     std::tie(r.anchored_pose_rmse_m, r.anchored_pose_max_error_m) = track_error(r.poses.track);
