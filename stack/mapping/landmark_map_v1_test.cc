@@ -92,7 +92,8 @@ TEST(TagAnchors, PicksTheCandidateWhoseOffsetNeighboursShare) {
   for (int i = 0; i < 4; ++i) {
     const Eigen::Vector2d pole(40.0 * i, 0.0);
     Landmark l;
-    l.signature_m = 0.15;  // trees
+    l.signature_m = 0.15;  // trees, seen up to the side scans' top
+    l.height_m = 1.9;
     l.id = 2 * i;
     l.position_m = pole - shift;
     v1.push_back(l);
@@ -107,6 +108,25 @@ TEST(TagAnchors, PicksTheCandidateWhoseOffsetNeighboursShare) {
   const std::vector<Anchor> tagged = TagAnchors(anchors, v1, {});
   ASSERT_EQ(tagged.size(), 4u);
   for (int i = 0; i < 4; ++i) EXPECT_EQ(tagged[i].landmark_id, 2 * i) << tagged[i].name;
+}
+
+TEST(TagAnchors, PassOverMetersAndHydrants) {
+  // A click 0.45 m from the tree it means, 0.15 m from a parking meter whose head is as wide as
+  // the tree: a meter cannot be seen from above, and at 1.35 m it is no tree.
+  LandmarkMap v1(2);
+  v1[0].id = 0;
+  v1[0].position_m = {0.0, 0.0};
+  v1[0].signature_m = 0.11;
+  v1[0].height_m = 1.35;
+  v1[1].id = 1;
+  v1[1].position_m = {0.6, 0.0};
+  v1[1].signature_m = 0.11;
+  v1[1].height_m = 1.9;
+  Anchor a;
+  a.position_m = {0.15, 0.0};
+  const std::vector<Anchor> tagged = TagAnchors({a}, v1, {});
+  ASSERT_EQ(tagged.size(), 1u);
+  EXPECT_EQ(tagged[0].landmark_id, 1);
 }
 
 }  // namespace

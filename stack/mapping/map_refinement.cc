@@ -17,7 +17,7 @@ std::vector<Anchor> TagAnchors(const std::vector<Anchor>& anchors, const Landmar
   for (size_t i = 0; i < anchors.size(); ++i) {
     if (anchors[i].landmark_id >= 0) continue;
     for (const Landmark& l : v1) {
-      if (l.signature_m < config.anchor_min_signature_m) continue;
+      if (l.signature_m < config.anchor_min_signature_m || l.height_m < config.anchor_min_height_m) continue;
       const Eigen::Vector2d offset = anchors[i].position_m - l.position_m;
       if (offset.norm() <= config.anchor_search_radius_m) candidates[i].push_back({l.id, offset});
     }

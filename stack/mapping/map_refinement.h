@@ -17,7 +17,10 @@ namespace sws::mapping {
 struct MapRefinementConfig {
   EkfSlamConfig slam;
   perception::ScanPoleDetectorConfig detector;  // the paper's rear-lidar detector
-  double max_range_m = 8.0;        // poles are captured to about 8 m (section 4.3)
+  // The paper captures poles to about 8 m (section 4.3). Farther detections tie poses farther
+  // apart: at 15 m the v2 mean error on lehigh_loop falls from 0.16-0.21 m to 0.11-0.19 m. The
+  // detector's four-point minimum ends it there (no detections beyond 15 m at 0.5 deg beams).
+  double max_range_m = 15.0;
   // Where the grade changes the rear scan plane meets the sidewalk behind the trike, and short
   // straight clusters of ground returns fit small circles; they stay at a fixed distance behind
   // the trike and would drag the filter back. A detection lower than this above the trike's own
@@ -42,8 +45,10 @@ struct MapRefinementConfig {
   double anchor_search_radius_m = 8.0;
   double anchor_offset_agreement_m = 1.0;
   // Anchors are poles one can click on a satellite image, trees and lamp posts: v1 landmarks
-  // thinner than this (meters, signs) are not candidates.
+  // thinner (signs) or lower (meters, whose heads are as wide as a tree; hydrants) are not
+  // candidates. The side scans reach 1.9 m over the ground; trees and lamp posts are taller.
   double anchor_min_signature_m = 0.07;
+  double anchor_min_height_m = 1.7;
   double anchor_neighbour_scale_m = 150.0;
   // v1 landmarks the rear lidar never confirmed keep their v1 shape, shifted by the mean v2-v1
   // offset of the refined landmarks within this radius.
@@ -66,6 +71,7 @@ struct MapRefinementConfig {
     a("anchor_search_radius_m", anchor_search_radius_m, {0.0, 100.0});
     a("anchor_offset_agreement_m", anchor_offset_agreement_m, {0.0, 100.0});
     a("anchor_min_signature_m", anchor_min_signature_m, {0.0, 10.0});
+    a("anchor_min_height_m", anchor_min_height_m, {0.0, 100.0});
     a("anchor_neighbour_scale_m", anchor_neighbour_scale_m, {1.0, 1e6});
     a("unrefined_offset_radius_m", unrefined_offset_radius_m, {0.0, 1e6});
     a("keep_unrefined", keep_unrefined);

@@ -247,12 +247,16 @@ MapRefinementResult SmoothMap(const io::LogReader& log, const TrikeGeometry& geo
     signature = std::move(new_signature);
     // Re-tag each anchor to the nearest landmark it can be (a tree or lamp post) at the refined
     // estimate; none beyond anchor_retag_radius_m.
+    std::vector<double> height(position.size(), 0.0);
+    for (size_t j = 0; j < v1.size(); ++j)
+      height[static_cast<size_t>(group[j])] = std::max(height[static_cast<size_t>(group[j])], v1[j].height_m);
     for (size_t i = 0; i < anchors.size(); ++i) {
       int best = -1;
       double best_distance = config.anchor_retag_radius_m;
       for (size_t j = 0; j < position.size(); ++j) {
         const double d = (position[j] - anchors[i].position_m).norm();
-        if (signature[j] >= config.anchor_min_signature_m && d < best_distance) best_distance = d, best = static_cast<int>(j);
+        if (signature[j] >= config.anchor_min_signature_m && height[j] >= config.anchor_min_height_m && d < best_distance)
+          best_distance = d, best = static_cast<int>(j);
       }
       anchor_group[i] = best;
     }

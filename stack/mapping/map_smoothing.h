@@ -49,10 +49,12 @@ struct MapSmoothingConfig {
   double merge_signature_m = 0.1;
   // Anchors are priors with a Huber weight (a mistagged or badly clicked anchor pulls with a
   // bounded force), and are tagged again between passes to the nearest landmark within
-  // anchor_retag_radius_m whose signature is at least anchor_min_signature_m (trees, lamp posts).
+  // anchor_retag_radius_m whose signature and height are at least anchor_min_signature_m and
+  // anchor_min_height_m (trees and lamp posts, as in MapRefinementConfig).
   double anchor_huber_k = 2.5;
   double anchor_retag_radius_m = 1.0;
   double anchor_min_signature_m = 0.07;
+  double anchor_min_height_m = 1.7;
   int max_iterations = 30;
   // Side-rear consistency (the fix for transient objects): a landmark whose cluster
   // reaches rear_confirmation_margin_m above the rear lidar's scan plane needs at least
@@ -80,6 +82,7 @@ struct MapSmoothingConfig {
     a("anchor_huber_k", anchor_huber_k, {0.0, 100.0});
     a("anchor_retag_radius_m", anchor_retag_radius_m, {0.0, 100.0});
     a("anchor_min_signature_m", anchor_min_signature_m, {0.0, 10.0});
+    a("anchor_min_height_m", anchor_min_height_m, {0.0, 100.0});
     a("max_iterations", max_iterations, {1, 1000});
     a("require_rear_confirmation", require_rear_confirmation);
     a("rear_confirmations", rear_confirmations, {0, 100000});
