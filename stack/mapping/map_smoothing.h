@@ -40,8 +40,11 @@ struct MapSmoothingConfig {
   bool one_rear_scan_per_keyframe = true;
   double huber_k = 3.0;        // whitened residual where lidar observations stop pulling harder
   // A rear detection belongs to the nearest landmark within this distance (m) at the current
-  // estimate; re-associated after each solve.
-  double association_radius_m = 0.5;
+  // estimate; re-associated after each solve. It must reach across the gap between the two ends
+  // of a loop before the smoothing has closed it (0.5-0.9 m): the rear lidar at the start of
+  // the drive sees the corner poles the side lidars mapped at its end. On lehigh_loop seeds 3
+  // and 5 the v2 mean error is 0.19 and 0.18 m with 0.5 m, 0.116 and 0.110 m with 0.65-1.0 m.
+  double association_radius_m = 0.8;
   int association_passes = 3;
   // Between passes, landmarks closer than merge_radius_m (m) whose signatures differ by at most
   // merge_signature_m are merged (true poles stand at least 0.46 m apart in the generated worlds).
