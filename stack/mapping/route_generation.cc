@@ -6,6 +6,9 @@
 #include <cmath>
 #include <deque>
 
+#include <Eigen/Eigenvalues>
+
+#include "stack/common/angle.h"
 #include "stack/common/error.h"
 
 namespace sws::mapping {
@@ -93,6 +96,92 @@ bool CloseLoop(Profile& p, const RouteGenerationConfig& config) {
   start.s = p.back().s + (p.back().xy - p[0].xy).norm();
   p.push_back(start);
   return true;
+}
+
+// Takes out the rider's swerves (around a pedestrian, a bench): each point's x and y become the
+// medians over the points within window_m / 2 of path length on either side. A swerve shorter
+// than half the window is outvoted; a corner keeps its place (on an L, half the window on
+// either leg shares the corner's x or y). Closed profiles (last point = first) wrap around.
+void RemoveSwerves(Profile& p, double window_m, double spacing_m, bool closed) {
+  const int n = static_cast<int>(closed ? p.size() - 1 : p.size());
+  const int r = static_cast<int>(std::lround(window_m / 2 / spacing_m));
+  if (r < 1 || n < 3) return;
+  std::vector<Eigen::Vector2d> smoothed(static_cast<size_t>(n));
+  std::vector<double> xs, ys;
+  for (int i = 0; i < n; ++i) {
+    const int reach = closed ? std::min(r, (n - 1) / 2) : std::min({r, i, n - 1 - i});
+    xs.clear();
+    ys.clear();
+    for (int j = i - reach; j <= i + reach; ++j) {
+      const Eigen::Vector2d& q = p[static_cast<size_t>((j % n + n) % n)].xy;
+      xs.push_back(q.x());
+      ys.push_back(q.y());
+    }
+    const auto mid = xs.size() / 2;
+    std::nth_element(xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(mid), xs.end());
+    std::nth_element(ys.begin(), ys.begin() + static_cast<std::ptrdiff_t>(mid), ys.end());
+    smoothed[static_cast<size_t>(i)] = {xs[mid], ys[mid]};
+  }
+  for (int i = 0; i < n; ++i) p[static_cast<size_t>(i)].xy = smoothed[static_cast<size_t>(i)];
+  if (closed) p.back().xy = p.front().xy;
+}
+
+// Restores the street corners the rider rounded: where the drive turns by at least
+// corner_min_turn_rad within corner_arc_m, the straight legs before and after the arc (each
+// corner_leg_m long) are fitted with lines and the arc is replaced by the two legs meeting at
+// their intersection (when it lies within corner_max_shift_m of the arc). A sidewalk corner is a
+// corner; a tricycle cannot turn on the spot, a wheelchair can.
+void SharpenCorners(Profile& p, const RouteGenerationConfig& c, bool closed) {
+  const int n = static_cast<int>(closed ? p.size() - 1 : p.size());
+  const int arc = static_cast<int>(std::lround(c.corner_arc_m / 2 / c.sample_spacing_m));
+  const int leg = static_cast<int>(std::lround(c.corner_leg_m / c.sample_spacing_m));
+  if (arc < 1 || n < 2 * (arc + leg) + 1) return;
+  const auto at = [&](int i) -> Eigen::Vector2d& { return p[static_cast<size_t>(closed ? (i % n + n) % n : i)].xy; };
+  const auto heading = [&](int a, int b) {
+    const Eigen::Vector2d d = at(b) - at(a);
+    return std::atan2(d.y(), d.x());
+  };
+  const auto turn_at = [&](int i) { return std::abs(WrapAngle(heading(i, i + arc) - heading(i - arc, i))); };
+  // A line through the points [a, b]: a point on it and its direction.
+  const auto fit = [&](int a, int b) {
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (int i = a; i <= b; ++i) mean += at(i);
+    mean /= (b - a + 1);
+    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+    for (int i = a; i <= b; ++i) cov += (at(i) - mean) * (at(i) - mean).transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+    Eigen::Vector2d dir = eig.eigenvectors().col(1);
+    if (dir.dot(at(b) - at(a)) < 0) dir = -dir;
+    return std::pair(mean, dir);
+  };
+  const int first = closed ? 0 : arc + leg, last = closed ? n - 1 : n - 1 - arc - leg;
+  std::vector<int> corners;
+  for (int i = first; i <= last; ++i) {
+    const double t = turn_at(i);
+    if (t < c.corner_min_turn_rad) continue;
+    bool peak = true;  // the sharpest point of its turn
+    for (int j = i - arc; j <= i + arc && peak; ++j) {
+      if (j == i || (!closed && (j < first || j > last))) continue;
+      const double u = turn_at(j);
+      peak = u < t || (u == t && j > i);
+    }
+    if (peak) corners.push_back(i);
+  }
+  for (int i : corners) {
+    const auto [pa, da] = fit(i - arc - leg, i - arc);
+    const auto [pb, db] = fit(i + arc, i + arc + leg);
+    const double cross = da.x() * db.y() - da.y() * db.x();
+    if (std::abs(cross) < std::sin(c.corner_min_turn_rad)) continue;
+    const double u = ((pb - pa).x() * db.y() - (pb - pa).y() * db.x()) / cross;  // pa + u da = corner
+    const Eigen::Vector2d corner = pa + u * da;
+    if ((corner - at(i)).norm() > c.corner_max_shift_m) continue;
+    const Eigen::Vector2d from = at(i - arc), to = at(i + arc);
+    for (int j = i - arc + 1; j < i + arc; ++j) {
+      const double f = static_cast<double>(j - (i - arc)) / (2 * arc);
+      at(j) = f <= 0.5 ? Eigen::Vector2d(from + (corner - from) * (2 * f)) : Eigen::Vector2d(corner + (to - corner) * (2 * f - 1));
+    }
+  }
+  if (closed) p.back().xy = p.front().xy;
 }
 
 // Maximum (or minimum) of v over [k - r, k + r] for every k, in O(n) (monotone queue).
@@ -290,6 +379,8 @@ RouteNetwork GenerateRoute(const PoseTrack& track, const RouteGenerationConfig& 
   Profile p = Resample(track, config.sample_spacing_m);
   if (p.size() < 2) return net;
   net.closed_loop = CloseLoop(p, config);
+  RemoveSwerves(p, config.swerve_window_m, config.sample_spacing_m, net.closed_loop);
+  SharpenCorners(p, config, net.closed_loop);
   net.drive_length_m = p.back().s;
 
   if (config.suggest_crossings) net.crossings = SuggestCrossings(p, config);

@@ -36,6 +36,16 @@ struct RouteGenerationConfig {
   double loop_closure_radius_m = 5.0;
   // The elevation profile is resampled every sample_spacing_m of xy path length (m).
   double sample_spacing_m = 0.1;
+  // The drive's swerves shorter than half this (m of path) are taken out: x and y become running
+  // medians over it (corners stay). 0: the drive as it was ridden.
+  double swerve_window_m = 16.0;
+  // Rounded corners are sharpened (SharpenCorners): a turn of at least corner_min_turn_rad within
+  // corner_arc_m (m), straight legs of corner_leg_m (m) on either side, and a corner at most
+  // corner_max_shift_m (m) from the ridden arc. corner_arc_m 0: off.
+  double corner_min_turn_rad = 1.0;
+  double corner_arc_m = 8.0;
+  double corner_leg_m = 8.0;
+  double corner_max_shift_m = 3.0;
   // Crossing suggestions: a stretch whose elevation dips below both sides (the profile's
   // morphological closing minus the profile) by crossing_min_depth_m to crossing_max_depth_m
   // (m), with walls (25 % to 75 % of the dip) at most ramp_max_width_m long (m), and curb to
@@ -74,6 +84,11 @@ struct RouteGenerationConfig {
     a("stop_wait_s", stop_wait_s, {0.0, 600.0});
     a("loop_closure_radius_m", loop_closure_radius_m, {0.0, 100.0});
     a("sample_spacing_m", sample_spacing_m, {0.01, 0.25});
+    a("swerve_window_m", swerve_window_m, {0.0, 1000.0});
+    a("corner_min_turn_rad", corner_min_turn_rad, {0.1, 3.0});
+    a("corner_arc_m", corner_arc_m, {0.0, 100.0});
+    a("corner_leg_m", corner_leg_m, {0.5, 100.0});
+    a("corner_max_shift_m", corner_max_shift_m, {0.0, 100.0});
     a("suggest_crossings", suggest_crossings);
     a("crossing_min_depth_m", crossing_min_depth_m, {0.01, 2.0});
     a("crossing_max_depth_m", crossing_max_depth_m, {0.01, 5.0});

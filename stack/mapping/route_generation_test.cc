@@ -109,6 +109,55 @@ TEST(RouteGeneration, ALoopDriveGivesAStronglyConnectedLoopWithEveryStretchBothW
   EXPECT_EQ(back.edges.size(), 2 * (back.nodes.size() - 1));
 }
 
+TEST(RouteGeneration, TheRoutePassesOverTheRidersSwervesAndRestoresTheCornersHeRounded) {
+  // The rectangle ridden as a trike does: corners rounded with a 3.5 m radius, a 1.2 m swerve
+  // around a pedestrian for 6 m of the first side, then back on the line.
+  std::vector<Eigen::Vector2d> ridden;
+  const double r = 3.5;
+  const Eigen::Vector2d corners[4] = {{60, 0}, {60, 40}, {0, 40}, {0, 0}};
+  const Eigen::Vector2d dirs[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+  ridden.push_back({r, 0});
+  for (double x = r; x < 60 - r; x += 0.25) {
+    const double bump = std::clamp(std::min(x - 20.0, 27.0 - x) / 0.6, 0.0, 1.0);  // 20-27 m, 0.6 m ramps
+    ridden.push_back({x, 1.2 * bump});
+  }
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector2d in = dirs[k], out = dirs[(k + 1) % 4];
+    const Eigen::Vector2d centre = corners[k] - in * r + out * r;
+    for (double a = 0; a <= M_PI / 2 + 1e-9; a += M_PI / 40)
+      ridden.push_back(centre - out * r * std::cos(a) + in * r * std::sin(a));
+    if (k < 3) ridden.push_back(corners[(k + 1) % 4] - out * r);
+  }
+  const RouteGenerationConfig config;
+  const RouteNetwork route = GenerateRoute(Drive(ridden, [](double) { return 0.0; }, 0.3), config);
+  ASSERT_TRUE(route.closed_loop);
+  // Every point of the sidewalk's own line is near the route, and every waypoint near that line.
+  const auto to_rectangle = [&](const Eigen::Vector2d& p) {
+    double best = 1e9;
+    for (size_t i = 0; i + 1 < kRectangle.size(); ++i) {
+      const Eigen::Vector2d a = kRectangle[i], b = kRectangle[i + 1];
+      const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (a + t * (b - a) - p).norm());
+    }
+    return best;
+  };
+  for (size_t i = 0; i + 1 < kRectangle.size(); ++i)
+    for (double f = 0; f <= 1.0; f += 0.02) {
+      const Eigen::Vector2d p = kRectangle[i] + f * (kRectangle[i + 1] - kRectangle[i]);
+      EXPECT_LE(DistanceToRoute(route, p), 0.25) << p.transpose();
+    }
+  for (const RouteNode& n : route.nodes) EXPECT_LE(to_rectangle(n.position_m), 0.25) << n.position_m.transpose();
+  // The ridden drive itself is 1.2 m off at the swerve and 1.45 m off at each corner.
+  RouteGenerationConfig as_ridden = config;
+  as_ridden.swerve_window_m = 0.0;
+  as_ridden.corner_arc_m = 0.0;
+  const RouteNetwork raw = GenerateRoute(Drive(ridden, [](double) { return 0.0; }, 0.3), as_ridden);
+  EXPECT_GT(DistanceToRoute(raw, {60, 0}), 1.3);
+  double worst = 0.0;
+  for (const RouteNode& n : raw.nodes) worst = std::max(worst, to_rectangle(n.position_m));
+  EXPECT_GT(worst, 1.1);
+}
+
 TEST(RouteGeneration, WeightIsLengthOverSpeedLimitPlusTheStopWait) {
   RouteGenerationConfig config;
   config.sidewalk_speed_mps = 1.1;
