@@ -133,9 +133,11 @@ MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, 
     r.refined.detections = rear_stats.detections;
     r.refined.ground_rejected = rear_stats.ground_rejected;
     r.refined.moving_rejected = rear_stats.moving_rejected;
+    if (trace) r.refined.detections_on_v1 = PlaceRearDetections(rear, r.poses.track, r.geometry.BaseFromSensor(streams.lidar_rear));
   } else {
     r.tagged_anchors = TagAnchors(anchors, r.v1, config.refinement);
-    r.refined = RefineMap(log, r.geometry, r.poses.track, r.v1, anchors, config.refinement, streams, trace != nullptr);
+    r.refined = RefineMap(log, r.geometry, r.poses.track, r.v1, r.tagged_anchors, config.refinement, streams, trace != nullptr);
+    r.refined.anchors = static_cast<int>(anchors.size());  // RefineMap saw only the tagged ones
   }
   r.v2 = r.refined.v2;
   r.refinement = config.refinement_method;

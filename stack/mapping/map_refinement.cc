@@ -121,6 +121,18 @@ std::vector<RearScan> DetectRearPoles(const io::LogReader& log, const TrikeGeome
   return out;
 }
 
+std::vector<Eigen::Vector2d> PlaceRearDetections(const std::vector<RearScan>& scans, const PoseTrack& track,
+                                                 const Rigid3d& base_from_sensor) {
+  const Rigid2d base_from_sensor_2d = Planar(base_from_sensor);
+  std::vector<Eigen::Vector2d> out;
+  for (const RearScan& scan : scans) {
+    const Rigid2d map_from_sensor = track.At(scan.stamp).MapFromBase2d() * base_from_sensor_2d;
+    for (const Observation& z : scan.detections)
+      out.push_back(map_from_sensor * Eigen::Vector2d(z.range_m * std::cos(z.bearing_rad), z.range_m * std::sin(z.bearing_rad)));
+  }
+  return out;
+}
+
 MapRefinementResult RefineMap(const io::LogReader& log, const TrikeGeometry& geometry, const PoseTrack& v1_track,
                               const LandmarkMap& v1, const std::vector<Anchor>& anchors,
                               const MapRefinementConfig& config, const TrikeStreams& streams, bool trace) {
@@ -135,6 +147,7 @@ MapRefinementResult RefineMap(const io::LogReader& log, const TrikeGeometry& geo
   r.detections = detection_stats.detections;
   r.ground_rejected = detection_stats.ground_rejected;
   r.moving_rejected = detection_stats.moving_rejected;
+  if (trace) r.detections_on_v1 = PlaceRearDetections(scans, v1_track, geometry.BaseFromSensor(streams.lidar_rear));
 
   const PoseSample& first = v1_track.samples().front();
   EkfSlam slam(first.MapFromBase2d(), first.Covariance2d(), config.slam);
@@ -170,11 +183,6 @@ MapRefinementResult RefineMap(const io::LogReader& log, const TrikeGeometry& geo
     dl_sum = da_sum = 0.0;
 
     const std::vector<Observation>& observations = scan.detections;
-    if (trace) {
-      const Rigid2d map_from_sensor = v1_track.At(scan.stamp).MapFromBase2d() * base_from_sensor;
-      for (const Observation& z : observations)
-        r.detections_on_v1.push_back(map_from_sensor * Eigen::Vector2d(z.range_m * std::cos(z.bearing_rad), z.range_m * std::sin(z.bearing_rad)));
-    }
     if (config.track_prior_frame) {
       // v1 was built on the v1 trajectory: where the filter's pose sits relative to it now is
       // where v1's local error sits.

@@ -90,7 +90,7 @@ struct MapRefinementResult {
   EkfSlamUpdateStats outcomes;          // summed over all updates
   int refined = 0, unrefined = 0;       // v2 landmarks from the SLAM / kept from v1
   int anchors = 0, anchors_tagged = 0, anchors_used = 0;
-  // With RefineMap's trace on: every rear-lidar detection placed in the map with the v1 pose.
+  // With a trace: every rear-lidar detection placed in the map with the v1 pose.
   std::vector<Eigen::Vector2d> detections_on_v1;
 };
 
@@ -107,6 +107,11 @@ struct RearDetectionStats {
 std::vector<RearScan> DetectRearPoles(const io::LogReader& log, const TrikeGeometry& geometry, const PoseTrack& track,
                                       const MapRefinementConfig& config, const TrikeStreams& streams,
                                       RearDetectionStats* stats);
+
+// Every detection of `scans` in the map frame, placed with the track's planar pose (for
+// `sws map build --trace`).
+std::vector<Eigen::Vector2d> PlaceRearDetections(const std::vector<RearScan>& scans, const PoseTrack& track,
+                                                 const Rigid3d& base_from_sensor);
 
 // Tags each anchor without a landmark_id to a v1 landmark: among the v1 landmarks within the
 // search radius, the one whose offset (anchor - landmark) agrees best with the offsets other
