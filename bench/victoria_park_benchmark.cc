@@ -2,8 +2,9 @@
 // Park set (../shared/datasets/victoria_park/SOURCE.md): no prior map, the ACFR tree detections
 // and the Ute's bicycle odometry; the trajectory is scored against the GPS after a robust best-fit
 // rigid alignment, beside dead reckoning on the same odometry. Headline: the fixes that pass the
-// jump filter and lie outside the failing-receiver stretches (both GPS + odometry only); also
-// printed: jump filter only, and every fix.
+// jump filter and lie outside the stretch SOURCE.md documents as failing (1020-1110 s); also
+// printed: an automatic failing-receiver filter (GPS + odometry only, sensitive to its jump
+// threshold), the jump filter alone, and every fix.
 //
 //   build/bin/victoria_park_benchmark [--data DIR] [--out DIR]
 //
@@ -141,15 +142,6 @@ std::vector<std::pair<double, double>> FailingReceiverSpans(const std::vector<sw
 struct Score {
   Rigid2d gps_from_map;
   std::vector<double> errors;  // per kept fix
-  std::vector<Time> times;     // of each error
-  // The errors outside [from, to] (s).
-  std::vector<double> ErrorsOutside(double from_s, double to_s) const {
-    std::vector<double> out;
-    for (size_t i = 0; i < errors.size(); ++i) {
-      if (times[i].seconds() < from_s || times[i].seconds() > to_s) out.push_back(errors[i]);
-    }
-    return out;
-  }
 };
 
 // Errors of a trajectory's point `base_from_point` against the kept fixes after the robust fit.
@@ -161,7 +153,6 @@ Score ScoreTrajectory(const std::vector<Stamped>& track, const std::vector<sws::
     if (!keep[i] || gps[i].stamp < track.front().t || gps[i].stamp > track.back().t) continue;
     p.push_back(PoseAt(track, gps[i].stamp) * base_point);
     g.push_back(gps[i].east_north_m);
-    s.times.push_back(gps[i].stamp);
   }
   s.gps_from_map = FitRigidRobust(p, g, 1.0);
   for (size_t i = 0; i < p.size(); ++i) s.errors.push_back((g[i] - s.gps_from_map * p[i]).norm());
@@ -294,24 +285,51 @@ int main(int argc, char** argv) {
       const double t = data.gps[i].stamp.seconds();
       for (const auto& [from, to] : failing_spans) keep[i] = keep[i] && !(t >= from && t <= to);
     }
+    std::vector<bool> documented_keep = jump_keep;
+    for (size_t i = 0; i < data.gps.size(); ++i) {
+      const double t = data.gps[i].stamp.seconds();
+      documented_keep[i] = documented_keep[i] && !(t >= kGpsFailureFromS && t <= kGpsFailureToS);
+    }
     const int kept_jump = static_cast<int>(std::count(jump_keep.begin(), jump_keep.end(), true));
     const int kept = static_cast<int>(std::count(keep.begin(), keep.end(), true));
+    const int kept_documented = static_cast<int>(std::count(documented_keep.begin(), documented_keep.end(), true));
     const std::vector<bool> all(data.gps.size(), true);
-    const Score slam = ScoreTrajectory(track, data.gps, keep, scored_point);
-    const Score dr = ScoreTrajectory(dead_reckoning, data.gps, keep, scored_point);
+    const Score slam = ScoreTrajectory(track, data.gps, documented_keep, scored_point);
+    const Score slam_auto = ScoreTrajectory(track, data.gps, keep, scored_point);
+    const Score dr = ScoreTrajectory(dead_reckoning, data.gps, documented_keep, scored_point);
     const Score slam_jump = ScoreTrajectory(track, data.gps, jump_keep, scored_point);
     const Score slam_all = ScoreTrajectory(track, data.gps, all, scored_point);
 
     const sws::mapping::LandmarkMap landmarks = ekf.Landmarks();
-    int seen_twice = 0;
-    for (const auto& l : landmarks) seen_twice += l.observations >= 2;
+    // Whether the landmark count is that of distinct trees: how often each was seen, and how
+    // close the nearest other landmark is (a tree mapped twice after drift shows as a close pair).
+    const auto seen_at_least = [&](int n) {
+      return static_cast<int>(std::count_if(landmarks.begin(), landmarks.end(), [&](const auto& l) { return l.observations >= n; }));
+    };
+    int close_pairs = 0;
+    std::vector<double> nearest;
+    for (size_t a = 0; a < landmarks.size(); ++a) {
+      double best = 1e300;
+      for (size_t b = 0; b < landmarks.size(); ++b) {
+        if (a == b) continue;
+        const double d = (landmarks[a].position_m - landmarks[b].position_m).norm();
+        best = std::min(best, d);
+        close_pairs += b > a && d < 3.0;
+      }
+      nearest.push_back(best);
+    }
 
     std::printf("Victoria Park EKF SLAM (no prior map): %zu odometry rows, %zu scans with trees, %zu GPS fixes\n",
                 data.odometry.size(), data.trees.size(), data.gps.size());
     std::printf("  landmarks %zu (candidates pending %d); observations: %d updates, %d discarded, %d candidate sightings\n",
                 landmarks.size(), ekf.CandidateCount(), total.updated, total.discarded, total.candidate);
+    std::printf("  landmarks seen >= 5 times %d, >= 20 times %d, >= 50 times %d; nearest other landmark: median %.1f m,"
+                " %d pairs closer than 3 m\n",
+                seen_at_least(5), seen_at_least(20), seen_at_least(50), Median(nearest), close_pairs);
     std::printf("  GPS: %d of %zu fixes pass the jump filter (+-5 s dead-reckoning fit of the laser point, 1.0 m);\n"
-                "       %d of them outside the failing-receiver stretches:", kept_jump, data.gps.size(), kept);
+                "       %d of them outside SOURCE.md's failing stretch %.0f-%.0f s;\n"
+                "       %d outside the automatic failing-receiver stretches:",
+                kept_jump, data.gps.size(), kept_documented, kGpsFailureFromS, kGpsFailureToS, kept);
     for (const auto& [from, to] : failing_spans) std::printf(" %.0f-%.0f s", from, to);
     std::printf("\n");
     const auto print_score = [](const char* what, const Score& score) {
@@ -319,12 +337,10 @@ int main(int argc, char** argv) {
                   Rms(score.errors), Median(score.errors), Percentile(score.errors, 0.9),
                   *std::max_element(score.errors.begin(), score.errors.end()), score.errors.size());
     };
-    print_score("GPS, jump + failing-receiver filter:", slam);
+    print_score("GPS, jump filter + documented failure:", slam);
+    print_score("GPS, jump + automatic failing filter:", slam_auto);
     print_score("GPS, jump filter only:", slam_jump);
     print_score("GPS, every fix (no filter):", slam_all);
-    const std::vector<double> good = slam_jump.ErrorsOutside(kGpsFailureFromS, kGpsFailureToS);
-    std::printf("  (diagnostic) jump filter only, without %.0f-%.0f s by hand (SOURCE.md): RMSE %.3f m, median %.3f m\n",
-                kGpsFailureFromS, kGpsFailureToS, Rms(good), Median(good));
     std::printf("  dead reckoning vs GPS:                 RMSE %.3f m, median %.3f m\n", Rms(dr.errors), Median(dr.errors));
     std::printf("  run time %.2f s (SLAM loop, one core) + %.2f s reading the text files\n", run_s, read_s);
 
@@ -338,7 +354,7 @@ int main(int argc, char** argv) {
         const Eigen::Vector2d p = slam.gps_from_map * (PoseAt(track, data.gps[i].stamp) * scored_point);
         char line[200];
         std::snprintf(line, sizeof line, "%.3f,%.4f,%.4f,%d,%.4f,%.4f\n", data.gps[i].stamp.seconds(),
-                      data.gps[i].east_north_m.x(), data.gps[i].east_north_m.y(), keep[i] ? 1 : 0, p.x(), p.y());
+                      data.gps[i].east_north_m.x(), data.gps[i].east_north_m.y(), documented_keep[i] ? 1 : 0, p.x(), p.y());
         gps << line;
       }
       std::ofstream lm(std::filesystem::path(out_dir) / "landmarks.csv");
@@ -356,19 +372,26 @@ int main(int argc, char** argv) {
     nlohmann::ordered_json j;
     j["benchmark"] = "victoria_park_ekf_slam";
     j["landmarks"] = landmarks.size();
+    j["landmarks_seen_5"] = seen_at_least(5);
+    j["landmarks_seen_20"] = seen_at_least(20);
+    j["landmarks_seen_50"] = seen_at_least(50);
+    j["landmark_nearest_median_m"] = Median(nearest);
+    j["landmark_pairs_within_3m"] = close_pairs;
     j["rmse_m"] = Rms(slam.errors);
     j["median_m"] = Median(slam.errors);
     j["p90_m"] = Percentile(slam.errors, 0.9);
     j["max_m"] = *std::max_element(slam.errors.begin(), slam.errors.end());
-    j["gps_fixes_kept"] = kept;
+    j["gps_fixes_kept"] = kept_documented;
+    j["gps_documented_failure_s"] = {kGpsFailureFromS, kGpsFailureToS};
+    j["rmse_automatic_failing_filter_m"] = Rms(slam_auto.errors);
+    j["median_automatic_failing_filter_m"] = Median(slam_auto.errors);
+    j["gps_fixes_automatic_failing_filter"] = kept;
     j["gps_failing_spans_s"] = failing_spans;
     j["rmse_jump_filter_only_m"] = Rms(slam_jump.errors);
     j["median_jump_filter_only_m"] = Median(slam_jump.errors);
     j["gps_fixes_jump_filter_only"] = kept_jump;
     j["rmse_all_fixes_m"] = Rms(slam_all.errors);
     j["median_all_fixes_m"] = Median(slam_all.errors);
-    j["rmse_jump_filter_without_hand_picked_failure_m"] = Rms(good);
-    j["hand_picked_failure_s"] = {kGpsFailureFromS, kGpsFailureToS};
     j["dead_reckoning_rmse_m"] = Rms(dr.errors);
     j["dead_reckoning_median_m"] = Median(dr.errors);
     j["gps_fixes"] = data.gps.size();
