@@ -105,6 +105,7 @@ void RunBuild(const BuildOptions& o) {
                       {"pose_rmse_m", Round(r.pose_rmse_m)},
                       {"pose_max_error_m", Round(r.pose_max_error_m)},
                       {"anchor_fixes", r.anchor_fixes},
+                      {"fence_rejected", r.fence_rejected},
                       {"anchored_pose_rmse_m", Round(r.anchored_pose_rmse_m)},
                       {"anchored_pose_max_error_m", Round(r.anchored_pose_max_error_m)},
                       {"refined_pose_rmse_m", Round(r.refined_pose_rmse_m)},

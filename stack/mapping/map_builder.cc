@@ -139,7 +139,7 @@ MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, 
     r.refined = RefineMap(log, r.geometry, r.poses.track, r.v1, r.tagged_anchors, config.refinement, streams, trace != nullptr);
     r.refined.anchors = static_cast<int>(anchors.size());  // RefineMap saw only the tagged ones
   }
-  r.v2 = r.refined.v2;
+  r.v2 = RemoveFenceRows(r.refined.v2, config.fence_rows, &r.fence_rejected);
   r.refinement = config.refinement_method;
   if (!truth.empty() && !r.refined.trajectory.empty()) {
     double sum = 0, worst = 0;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "stack/io/swslog_reader.h"
+#include "stack/mapping/fence_rows.h"
 #include "stack/mapping/landmark_map_v1.h"
 #include "stack/mapping/landmark_segmentation.h"
 #include "stack/mapping/map_refinement.h"
@@ -34,6 +35,7 @@ struct MapBuildConfig {
   // rebuilt: the GPS error, metres under multipath, no longer sets v1's error between corners.
   bool anchor_pose_fixes = true;
   int anchor_fix_passes = 2;  // tag, fix, rebuild v1; again on the better v1
+  FenceRowConfig fence_rows;    // rows of thin posts are dropped from M_v2
   RouteGenerationConfig route;  // the route network (section 4.4)
 
   template <class A>
@@ -47,6 +49,7 @@ struct MapBuildConfig {
     a("smoothing", smoothing);
     a("anchor_pose_fixes", anchor_pose_fixes);
     a("anchor_fix_passes", anchor_fix_passes, {1, 10});
+    a("fence_rows", fence_rows);
     a("route", route);
   }
 };
@@ -58,6 +61,7 @@ struct MapBuildResult {
   SegmentationStats segmentation;
   LandmarkMap v1;
   int anchor_fixes = 0;  // position fixes from anchors in the second pose estimation
+  int fence_rejected = 0;  // M_v2 landmarks dropped as fence posts (RemoveFenceRows)
   LandmarkMap v2;
   std::string refinement = "none";
   MapRefinementResult refined;

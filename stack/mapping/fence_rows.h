@@ -1,0 +1,30 @@
+// Fence posts are poles to a lidar but not landmarks to keep (the paper's second-block false
+// positives): thin posts standing in a row a few metres apart along a property line. Street signs
+// and meters stand alone or in pairs, and trees and meters are thicker. A landmark no thicker than
+// max_signature_m with two such neighbours within max_spacing_m on either side of it, nearly in
+// line (the angle at it at least min_row_angle_rad), is in a row, and so are those neighbours.
+#pragma once
+
+#include "stack/mapping/landmark.h"
+
+namespace sws::mapping {
+
+struct FenceRowConfig {
+  bool enabled = true;
+  double max_signature_m = 0.05;    // chain-link posts: 2.5-3.5 cm radius
+  double max_spacing_m = 4.0;
+  double min_row_angle_rad = 2.8;   // 160 deg
+
+  template <class A>
+  void Visit(A& a) {
+    a("enabled", enabled);
+    a("max_signature_m", max_signature_m, {0.0, 1.0});
+    a("max_spacing_m", max_spacing_m, {0.0, 100.0});
+    a("min_row_angle_rad", min_row_angle_rad, {0.0, 3.1416});
+  }
+};
+
+// The map without the landmarks that form fence rows; *removed counts them.
+LandmarkMap RemoveFenceRows(const LandmarkMap& map, const FenceRowConfig& config, int* removed);
+
+}  // namespace sws::mapping

@@ -1,0 +1,36 @@
+#include "stack/mapping/fence_rows.h"
+
+#include <gtest/gtest.h>
+
+namespace sws::mapping {
+namespace {
+
+Landmark At(double x, double y, double signature) {
+  Landmark l;
+  l.position_m = {x, y};
+  l.signature_m = signature;
+  return l;
+}
+
+TEST(FenceRows, RemoveARowOfThinPostsAndKeepSignsMetersAndTrees) {
+  LandmarkMap map;
+  for (int k = 0; k < 6; ++k) map.push_back(At(10.0 + 2.5 * k, 5.0 + 0.03 * (k % 2), 0.03));  // a fence, 2.5 m posts
+  map.push_back(At(0.0, 0.0, 0.03));   // a street sign ...
+  map.push_back(At(3.0, 0.5, 0.03));   // ... and another 3 m away: a pair, not a row
+  for (int k = 0; k < 5; ++k) map.push_back(At(2.5 * k, -3.0, 0.11));  // meters in a row: thicker
+  map.push_back(At(30.0, 0.0, 0.03));  // three thin posts 3 m apart but round a corner: no line
+  map.push_back(At(33.0, 0.0, 0.03));
+  map.push_back(At(33.0, 3.0, 0.03));
+  int removed = 0;
+  const LandmarkMap kept = RemoveFenceRows(map, {}, &removed);
+  EXPECT_EQ(removed, 6);
+  ASSERT_EQ(kept.size(), map.size() - 6);
+  for (const Landmark& l : kept) EXPECT_FALSE(l.position_m.y() > 4.9 && l.position_m.x() >= 10.0) << l.position_m.transpose();
+  FenceRowConfig off;
+  off.enabled = false;
+  EXPECT_EQ(RemoveFenceRows(map, off, &removed).size(), map.size());
+  EXPECT_EQ(removed, 0);
+}
+
+}  // namespace
+}  // namespace sws::mapping
