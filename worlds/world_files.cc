@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <set>
 
+#include "stack/io/route_geojson.h"
 #include "stack/common/random.h"
 #include "stack/common/version.h"
 #include "stack/io/geojson.h"
@@ -98,26 +99,10 @@ std::string AnchorsYaml(const World& world, double sigma_m) {
 Json RouteGeoJson(const World& world) {
   const RouteNetwork& r = world.route;
   Json features = Json::array();
-  for (const RouteNode& n : r.nodes) {
-    features.push_back(io::GeoJsonPoint(world.frame, n.position,
-                                        {{"feature", "node"},
-                                         {"id", n.id},
-                                         {"x_m", Round(n.position.x())},
-                                         {"y_m", Round(n.position.y())},
-                                         {"z_m", Round(n.elevation_m)}}));
-  }
-  for (const RouteEdge& e : r.edges) {
-    features.push_back(io::GeoJsonLineString(world.frame, {r.nodes[e.from].position, r.nodes[e.to].position},
-                                             {{"feature", "edge"},
-                                              {"from", e.from},
-                                              {"to", e.to},
-                                              {"length_m", Round(e.length_m)},
-                                              {"speed_limit_mps", e.speed_limit_mps},
-                                              {"stop", e.stop},
-                                              {"weight_s", Round(e.weight_s)},
-                                              {"closed", e.closed},
-                                              {"street", e.street}}));
-  }
+  for (const RouteNode& n : r.nodes) features.push_back(io::RouteNodeFeature(world.frame, n.id, n.position, n.elevation_m));
+  for (const RouteEdge& e : r.edges)
+    features.push_back(io::RouteEdgeFeature(world.frame, r.nodes[e.from].position, r.nodes[e.to].position,
+                                            {e.from, e.to, e.length_m, e.speed_limit_mps, e.stop, e.weight_s, e.closed, e.street}));
   for (const Destination& d : r.destinations) {
     features.push_back(io::GeoJsonPoint(world.frame, d.position,
                                         {{"feature", "destination"},

@@ -1,5 +1,5 @@
 sws_library(stack_io
-  SOURCES geojson.cc output_files.cc
+  SOURCES geojson.cc route_geojson.cc output_files.cc
   DEPS stack_common)
 sws_test(stack_io_test
   SOURCES geojson_test.cc output_files_test.cc

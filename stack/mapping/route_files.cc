@@ -1,3 +1,4 @@
+#include "stack/io/route_geojson.h"
 #include "stack/mapping/route_files.h"
 
 #include <algorithm>
@@ -23,26 +24,10 @@ int StopEdgeCount(const RouteNetwork& route) {
 
 io::Json RouteGeoJson(const MapFrame& frame, const RouteNetwork& route, const std::string& kind) {
   io::Json features = io::Json::array();
-  for (const RouteNode& n : route.nodes) {
-    features.push_back(io::GeoJsonPoint(frame, n.position_m,
-                                        {{"feature", "node"},
-                                         {"id", n.id},
-                                         {"x_m", Round(n.position_m.x())},
-                                         {"y_m", Round(n.position_m.y())},
-                                         {"z_m", Round(n.elevation_m)}}));
-  }
-  for (const RouteEdge& e : route.edges) {
-    features.push_back(io::GeoJsonLineString(frame, {route.nodes[e.from].position_m, route.nodes[e.to].position_m},
-                                             {{"feature", "edge"},
-                                              {"from", e.from},
-                                              {"to", e.to},
-                                              {"length_m", Round(e.length_m)},
-                                              {"speed_limit_mps", e.speed_limit_mps},
-                                              {"stop", e.stop},
-                                              {"weight_s", Round(e.weight_s)},
-                                              {"closed", e.closed},
-                                              {"street", e.street}}));
-  }
+  for (const RouteNode& n : route.nodes) features.push_back(io::RouteNodeFeature(frame, n.id, n.position_m, n.elevation_m));
+  for (const RouteEdge& e : route.edges)
+    features.push_back(io::RouteEdgeFeature(frame, route.nodes[e.from].position_m, route.nodes[e.to].position_m,
+                                            {e.from, e.to, e.length_m, e.speed_limit_mps, e.stop, e.weight_s, e.closed, e.street}));
   return io::GeoJsonCollection(frame, std::move(features),
                                {{"kind", kind},
                                 {"closed_loop", route.closed_loop},
