@@ -1,0 +1,39 @@
+#include "stack/localization/pole_observation.h"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+#include "stack/common/angle.h"
+
+namespace sws::localization {
+
+PredictedPole PredictPole(const Rigid2d& map_from_sensor, const Eigen::Vector3d& landmark) {
+  const Eigen::Vector2d d = landmark.head<2>() - map_from_sensor.translation();
+  const double q = d.squaredNorm(), r = std::sqrt(q);
+  PredictedPole p;
+  p.z << r, WrapAngle(std::atan2(d.y(), d.x()) - map_from_sensor.rotation()), landmark(2);
+  p.h << d.x() / r, d.y() / r, 0.0,  //
+      -d.y() / q, d.x() / q, 0.0,    //
+      0.0, 0.0, 1.0;
+  return p;
+}
+
+PoleMeasurement Innovation(const PoleMeasurement& z, const PoleMeasurement& z_hat) {
+  PoleMeasurement v = z - z_hat;
+  v(1) = WrapAngle(v(1));
+  return v;
+}
+
+PoleLikelihood PoleWeight(const PoleMeasurement& z, const PredictedPole& predicted, const Eigen::Matrix3d& sigma,
+                          const Eigen::Matrix3d& q) {
+  PoleLikelihood out;
+  out.innovation_covariance = predicted.h * sigma * predicted.h.transpose() + q;
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(out.innovation_covariance);
+  const PoleMeasurement v = Innovation(z, predicted.z);
+  out.mahalanobis2 = v.dot(ldlt.solve(v));
+  const double det = (2.0 * M_PI * out.innovation_covariance).determinant();
+  out.weight = std::exp(-0.5 * out.mahalanobis2) / std::sqrt(det);
+  return out;
+}
+
+}  // namespace sws::localization
