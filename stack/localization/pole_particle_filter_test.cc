@@ -1,0 +1,133 @@
+#include "stack/localization/pole_particle_filter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "stack/common/angle.h"
+
+namespace sws::localization {
+namespace {
+
+// Two rows of poles along a 150 m sidewalk, 3 m either side, every 6 m, of three radii.
+std::vector<MapLandmark> Sidewalk(double row_offset_m = 3.0, double spacing_m = 6.0, double shift_m = 0.0) {
+  std::vector<MapLandmark> out;
+  int id = 0;
+  for (double x = 0; x <= 150; x += spacing_m) {
+    for (double y : {-row_offset_m, row_offset_m}) {
+      MapLandmark l;
+      l.id = id;
+      l.mean = Eigen::Vector3d(x + shift_m, y, 0.05 + 0.07 * (id % 3));
+      l.covariance = Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.01 * 0.01).asDiagonal();
+      out.push_back(l);
+      ++id;
+    }
+  }
+  return out;
+}
+
+struct DriveResult {
+  std::vector<double> position_error_m, heading_error_rad;
+  std::vector<bool> lost;
+  std::vector<Rigid2d> estimates;
+};
+
+// Drives 40 s along the sidewalk at 1 m/s with a gentle weave; odometry with 2 cm/s and 0.01 rad/s
+// noise; every 0.1 s the poles within 8 m and 135 deg of straight ahead, with 3 cm, 0.01 rad and
+// 1 cm noise, seen from the true pose in the true world. The filter starts `start_error` off.
+DriveResult Drive(const std::vector<MapLandmark>& truth, const LandmarkGrid& map, const Rigid2d& start_error, uint64_t seed,
+                  const PoleParticleFilterConfig& config = {}) {
+  RandomStream world(seed, "world");
+  PoleParticleFilter filter(map, config, RandomStream(seed, "filter"));
+  Rigid2d pose(0.0, 0.0, 0.0);
+  filter.Initialize(pose * start_error, Eigen::Vector3d(0.25, 0.25, 0.01).asDiagonal());
+  DriveResult run;
+  const double dt = 0.1;
+  for (int k = 0; k < 400; ++k) {
+    const double v = 1.0, w = 0.05 * std::sin(k * dt / 4.0);
+    pose = DriveArc(pose, v, w, dt);
+    filter.Predict(v + world.Normal(0, 0.02), w + world.Normal(0, 0.01), dt);
+    std::vector<PoleMeasurement> seen;
+    for (const MapLandmark& l : truth) {
+      const PredictedPole p = PredictPole(pose, l.mean);
+      if (p.z(0) > 8.0 || std::abs(p.z(1)) > 2.36) continue;
+      seen.push_back(p.z + PoleMeasurement(world.Normal(0, 0.03), world.Normal(0, 0.01), world.Normal(0, 0.01)));
+    }
+    filter.Update(seen, Rigid2d());
+    const Rigid2d estimate = filter.MeanPose();
+    run.estimates.push_back(estimate);
+    run.position_error_m.push_back((estimate.translation() - pose.translation()).norm());
+    run.heading_error_rad.push_back(std::abs(WrapAngle(estimate.rotation() - pose.rotation())));
+    run.lost.push_back(filter.health().lost);
+  }
+  return run;
+}
+
+TEST(PoleParticleFilter, ConvergesFromAPerturbedStart) {
+  const std::vector<MapLandmark> truth = Sidewalk();
+  const LandmarkGrid map(truth);
+  const DriveResult run = Drive(truth, map, Rigid2d(0.5, -0.4, 0.08), 61);
+  // After 10 s every estimate is within 10 cm and 1 deg of the truth, and the filter is not lost.
+  for (size_t k = 100; k < run.position_error_m.size(); ++k) {
+    ASSERT_LT(run.position_error_m[k], 0.10) << "at " << k * 0.1 << " s";
+    ASSERT_LT(run.heading_error_rad[k], 0.0175) << "at " << k * 0.1 << " s";
+    ASSERT_FALSE(run.lost[k]) << "at " << k * 0.1 << " s";
+  }
+}
+
+TEST(PoleParticleFilter, TheLostFlagRisesOnAWrongMapAndStaysDownOnTheRightOne) {
+  const std::vector<MapLandmark> truth = Sidewalk();
+  // A map of another street: rows 5 m out, poles 9 m apart, 4 m along.
+  const LandmarkGrid wrong(Sidewalk(5.0, 9.0, 4.0));
+  const DriveResult bad = Drive(truth, wrong, Rigid2d(), 62);
+  int lost_after_5s = 0;
+  for (size_t k = 50; k < bad.lost.size(); ++k) lost_after_5s += bad.lost[k];
+  EXPECT_GT(lost_after_5s, 300) << "of 350 updates";
+  const DriveResult good = Drive(truth, LandmarkGrid(truth), Rigid2d(), 63);
+  for (size_t k = 0; k < good.lost.size(); ++k) ASSERT_FALSE(good.lost[k]) << "at " << k * 0.1 << " s";
+}
+
+// With the particles' own landmark updates (FastSLAM's map step) the filter stays on the map, but
+// drifts within the landmarks' uncertainty: why the updates are off by default.
+TEST(PoleParticleFilter, WithLandmarkUpdatesItStaysLocalizedButLooser) {
+  const std::vector<MapLandmark> truth = Sidewalk();
+  const LandmarkGrid map(truth);
+  PoleParticleFilterConfig updating;
+  updating.update_landmarks = true;
+  const DriveResult loose = Drive(truth, map, Rigid2d(0.5, -0.4, 0.08), 61, updating);
+  const DriveResult tight = Drive(truth, map, Rigid2d(0.5, -0.4, 0.08), 61);
+  double loose_sum = 0, tight_sum = 0;
+  for (size_t k = 100; k < loose.position_error_m.size(); ++k) {
+    ASSERT_FALSE(loose.lost[k]) << "at " << k * 0.1 << " s";
+    ASSERT_LT(loose.position_error_m[k], 0.5) << "at " << k * 0.1 << " s";
+    loose_sum += loose.position_error_m[k];
+    tight_sum += tight.position_error_m[k];
+  }
+  EXPECT_GT(loose_sum, tight_sum);
+}
+
+TEST(PoleParticleFilter, TheSameSeedGivesTheSameEstimates) {
+  const std::vector<MapLandmark> truth = Sidewalk();
+  const LandmarkGrid map(truth);
+  const DriveResult a = Drive(truth, map, Rigid2d(0.3, 0.2, 0.03), 64), b = Drive(truth, map, Rigid2d(0.3, 0.2, 0.03), 64);
+  for (size_t k = 0; k < a.estimates.size(); ++k) {
+    ASSERT_EQ(a.estimates[k].translation(), b.estimates[k].translation());
+    ASSERT_EQ(a.estimates[k].rotation(), b.estimates[k].rotation());
+  }
+}
+
+TEST(LandmarkGrid, FindsExactlyTheLandmarksWithinTheRadius) {
+  const std::vector<MapLandmark> all = Sidewalk();
+  const LandmarkGrid grid(all, 5.0);
+  std::vector<int> found;
+  grid.Query({30.0, 1.0}, 7.5, &found);
+  std::vector<int> expected;
+  for (size_t i = 0; i < all.size(); ++i)
+    if ((all[i].mean.head<2>() - Eigen::Vector2d(30.0, 1.0)).norm() <= 7.5) expected.push_back(static_cast<int>(i));
+  std::sort(found.begin(), found.end());
+  EXPECT_EQ(found, expected);
+  EXPECT_GE(expected.size(), 4u);
+}
+
+}  // namespace
+}  // namespace sws::localization
