@@ -37,3 +37,7 @@ target_link_libraries(clustering_benchmark PRIVATE stack_perception benchmark::b
 # (bench/rear_pole_detection_benchmark.cc): the refinement's input biases.
 add_executable(rear_pole_detection_benchmark rear_pole_detection_benchmark.cc)
 target_link_libraries(rear_pole_detection_benchmark PRIVATE stack_mapping CLI11::CLI11 nlohmann_json::nlohmann_json sws_warnings)
+
+# The chair's particle-filter update against particles and map size (bench/localization_benchmark.cc).
+add_executable(localization_benchmark localization_benchmark.cc)
+target_link_libraries(localization_benchmark PRIVATE stack_localization benchmark::benchmark sws_warnings)
