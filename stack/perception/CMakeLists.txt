@@ -10,10 +10,10 @@ sws_test(stack_perception_test
   DEPS stack_perception)
 
 # 2D scans (section 4.3, the trike's rear lidar): RANSAC circle fit and the scan pole detector;
-# no PCL.
+# the chair's nodding-lidar sweep aggregation (section 5.1.2); no PCL.
 sws_library(stack_perception_2d
-  SOURCES circle_fit.cc scan_pole_detector.cc
+  SOURCES circle_fit.cc scan_pole_detector.cc sweep_aggregation.cc
   DEPS stack_common stack_msgs Eigen3::Eigen)
 sws_test(stack_perception_2d_test
-  SOURCES circle_fit_test.cc scan_pole_detector_test.cc
+  SOURCES circle_fit_test.cc scan_pole_detector_test.cc sweep_aggregation_test.cc
   DEPS stack_perception_2d)
