@@ -21,12 +21,8 @@ LandmarkEstimate LandmarkFromRangeBearing(const Rigid2d& pose, const Eigen::Matr
 }
 
 Eigen::Vector2d CandidateCentre(const LandmarkCandidate& c, bool correct_half_view_centroid) {
-  Eigen::Vector2d centre = c.centroid_m.head<2>();
-  if (correct_half_view_centroid) {
-    const Eigen::Vector2d sight = centre - c.sensor_xy;
-    if (sight.norm() > 1e-6) centre += sight.normalized() * (M_PI / 4.0) * c.signature_m;
-  }
-  return centre;
+  return correct_half_view_centroid ? perception::PoleAxis(c.centroid_m.head<2>(), c.sensor_xy, c.signature_m)
+                                    : Eigen::Vector2d(c.centroid_m.head<2>());
 }
 
 LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& input, const LandmarkMapV1Config& config,

@@ -99,4 +99,10 @@ GateVerdict CheckPoleGates(const ClusterShape& s, const PoleGateConfig& c) {
   return GateVerdict::kPole;
 }
 
+Eigen::Vector2d PoleAxis(const Eigen::Vector2d& centroid_xy, const Eigen::Vector2d& viewpoint_xy, double radius_m) {
+  const Eigen::Vector2d sight = centroid_xy - viewpoint_xy;
+  if (sight.norm() <= 1e-6) return centroid_xy;
+  return centroid_xy + sight.normalized() * (M_PI / 4.0) * radius_m;
+}
+
 }  // namespace sws::perception

@@ -65,4 +65,8 @@ std::string_view GateVerdictName(GateVerdict v);
 
 GateVerdict CheckPoleGates(const ClusterShape& shape, const PoleGateConfig& config);
 
+// The pole's axis from the centroid of the half of it a scanner sees from viewpoint_xy: the
+// centroid of a half-seen circle of radius r lies pi/4 r short of the axis along the sight line.
+Eigen::Vector2d PoleAxis(const Eigen::Vector2d& centroid_xy, const Eigen::Vector2d& viewpoint_xy, double radius_m);
+
 }  // namespace sws::perception
