@@ -1,0 +1,59 @@
+#include "stack/localization/wheel_gyro_odometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "stack/localization/velocity_motion_model.h"
+
+namespace sws::localization {
+
+void WheelGyroOdometry::AddImu(const msgs::Imu& imu) { gyro_.push_back({imu.stamp, imu.angular_velocity_radps.z()}); }
+
+std::optional<OdometryStep> WheelGyroOdometry::AddTicks(const msgs::WheelTicks& ticks) {
+  if (!last_) {
+    last_ = ticks;
+    last_motion_ = ticks.stamp;
+    while (!gyro_.empty() && gyro_.front().first <= ticks.stamp) gyro_.pop_front();
+    return std::nullopt;
+  }
+  OdometryStep step;
+  step.from = last_->stamp;
+  step.to = ticks.stamp;
+  const double dt = (step.to - step.from).seconds();
+  const double per_tick = 2.0 * M_PI * config_.wheel_radius_m / std::max(1, ticks.ticks_per_revolution);
+  const double dl = static_cast<double>(ticks.left_ticks - last_->left_ticks) * per_tick;
+  const double dr = static_cast<double>(ticks.right_ticks - last_->right_ticks) * per_tick;
+  // The gyro's mean rate over the step.
+  double sum = 0.0;
+  int n = 0;
+  while (!gyro_.empty() && gyro_.front().first <= step.to) {
+    if (gyro_.front().first > step.from) sum += gyro_.front().second, ++n;
+    gyro_.pop_front();
+  }
+  const bool moving = dl != 0.0 || dr != 0.0;
+  if (moving) last_motion_ = step.to;
+  if (!moving && n > 0 && (step.to - last_motion_).seconds() >= config_.stationary_s) {
+    standing_sum_ += sum;
+    standing_count_ += n;
+    const double memory = config_.bias_memory_samples;
+    if (standing_count_ > memory) {
+      standing_sum_ *= memory / standing_count_;
+      standing_count_ = memory;
+    }
+    bias_ = standing_sum_ / standing_count_;
+  }
+  if (dt > 0) {
+    step.v_mps = (dl + dr) / 2.0 / dt;
+    if (config_.use_gyro && n > 0) {
+      step.omega_radps = moving ? sum / n - bias_ : 0.0;
+      step.gyro = true;
+    } else {
+      step.omega_radps = (dr - dl) / config_.track_width_m / dt;
+    }
+    pose_ = DriveArc(pose_, step.v_mps, step.omega_radps, dt);
+  }
+  last_ = ticks;
+  return step;
+}
+
+}  // namespace sws::localization

@@ -1,0 +1,65 @@
+// The chair's odometry (paper section 5.1): distance from the drive-wheel encoders, heading
+// change from the gyro ("gyro corrections"), whose bias is re-estimated whenever the encoders say
+// the chair stands still. Without gyro readings over a step, the encoders' own turn is used.
+// Output per encoder reading: the step's (v, omega) for the particle filter's motion model, and
+// the integrated odometric pose.
+#pragma once
+
+#include <deque>
+#include <optional>
+
+#include "stack/common/config.h"
+#include "stack/common/rigid_transform.h"
+#include "stack/msgs/imu.h"
+#include "stack/msgs/wheel_ticks.h"
+
+namespace sws::localization {
+
+struct WheelGyroOdometryConfig {
+  double wheel_radius_m = 0.17;   // robot/wheelchair.yaml
+  double track_width_m = 0.56;
+  bool use_gyro = true;
+  double stationary_s = 0.5;   // no tick for this long: standing still, the gyro reads its bias
+  // The bias is the mean of the gyro's readings while standing, over at most this many of them
+  // (older ones are forgotten in proportion, so a drifting bias is followed).
+  int bias_memory_samples = 3000;
+
+  template <class A>
+  void Visit(A& a) {
+    a("wheel_radius_m", wheel_radius_m, {0.01, 5.0});
+    a("track_width_m", track_width_m, {0.05, 10.0});
+    a("use_gyro", use_gyro);
+    a("stationary_s", stationary_s, {0.0, 100.0});
+    a("bias_memory_samples", bias_memory_samples, {1, 100000000});
+  }
+};
+
+struct OdometryStep {
+  Time from, to;
+  double v_mps = 0.0, omega_radps = 0.0;
+  bool gyro = false;  // omega from the gyro
+};
+
+class WheelGyroOdometry {
+ public:
+  explicit WheelGyroOdometry(const WheelGyroOdometryConfig& config = {}) : config_(config) {}
+
+  // Gyro readings (yaw rate about the base's z; the IMU is mounted level) in time order.
+  void AddImu(const msgs::Imu& imu);
+  // The step since the previous reading (none for the first).
+  std::optional<OdometryStep> AddTicks(const msgs::WheelTicks& ticks);
+
+  const Rigid2d& pose() const { return pose_; }  // odom_from_base
+  double gyro_bias_radps() const { return bias_; }
+
+ private:
+  WheelGyroOdometryConfig config_;
+  std::deque<std::pair<Time, double>> gyro_;  // yaw rates not yet used by a step
+  std::optional<msgs::WheelTicks> last_;
+  Time last_motion_;
+  double bias_ = 0.0;
+  double standing_sum_ = 0.0, standing_count_ = 0.0;  // gyro readings while standing
+  Rigid2d pose_;
+};
+
+}  // namespace sws::localization

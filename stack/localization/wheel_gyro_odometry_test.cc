@@ -1,0 +1,66 @@
+#include "stack/localization/wheel_gyro_odometry.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "stack/common/angle.h"
+#include "stack/common/random.h"
+#include "stack/localization/velocity_motion_model.h"
+
+namespace sws::localization {
+namespace {
+
+// The chair stands 3 s, then drives 60 s at 0.8 m/s turning at 0.1 rad/s. Its encoders see the
+// wheels' true travel, but its track is 3 % wider than the odometry believes (worn tyres, the
+// casters' scrub), and the gyro has a 0.003 rad/s bias and 0.0035 rad/s noise at 100 Hz.
+struct Result {
+  double heading_error_rad, position_error_m, bias;
+};
+Result Drive(bool use_gyro) {
+  RandomStream random(81, "odometry");
+  WheelGyroOdometryConfig config;
+  config.use_gyro = use_gyro;
+  WheelGyroOdometry odometry(config);
+  const double r = config.wheel_radius_m, true_track = config.track_width_m * 1.03, cpr = 16384;
+  double left = 0, right = 0;  // wheel angles (rad)
+  Rigid2d truth;
+  for (int k = 0; k <= 6300; ++k) {  // 100 Hz gyro, 50 Hz encoders
+    const double t = k * 0.01;
+    const double v = t < 3.0 ? 0.0 : 0.8, w = t < 3.0 ? 0.0 : 0.1;
+    if (k > 0) {
+      truth = DriveArc(truth, v, w, 0.01);
+      left += (v - w * true_track / 2) * 0.01 / r;
+      right += (v + w * true_track / 2) * 0.01 / r;
+    }
+    msgs::Imu imu;
+    imu.stamp = Time::FromSeconds(t);
+    imu.angular_velocity_radps.z() = w + 0.003 + random.Normal(0, 0.0035);
+    odometry.AddImu(imu);
+    if (k % 2 == 0) {
+      msgs::WheelTicks ticks;
+      ticks.stamp = Time::FromSeconds(t);
+      ticks.left_ticks = static_cast<int64_t>(std::floor(left / (2 * M_PI) * cpr));
+      ticks.right_ticks = static_cast<int64_t>(std::floor(right / (2 * M_PI) * cpr));
+      ticks.ticks_per_revolution = static_cast<int32_t>(cpr);
+      odometry.AddTicks(ticks);
+    }
+  }
+  return {std::abs(WrapAngle(odometry.pose().rotation() - truth.rotation())),
+          (odometry.pose().translation() - truth.translation()).norm(), odometry.gyro_bias_radps()};
+}
+
+TEST(WheelGyroOdometry, TheGyroHoldsTheHeadingTheEncodersLose) {
+  const Result encoders = Drive(false), fused = Drive(true);
+  // 6 rad turned with a 3 % track error: the encoders end 0.17 rad off.
+  EXPECT_GT(encoders.heading_error_rad, 0.15);
+  // The bias is learnt while standing: 2.5 s of readings, sigma 0.0035 / sqrt(250) = 0.00022
+  // rad/s. Over 60 s that is 0.013 rad of heading (1 sigma), plus 0.003 rad of integrated noise:
+  // within 3 sigma, 0.04 rad, a quarter of the encoders' error.
+  EXPECT_NEAR(fused.bias, 0.003, 3 * 0.00022);
+  EXPECT_LT(fused.heading_error_rad, 0.04);
+  EXPECT_LT(fused.position_error_m, 0.25 * encoders.position_error_m);
+}
+
+}  // namespace
+}  // namespace sws::localization
