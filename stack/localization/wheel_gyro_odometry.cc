@@ -42,13 +42,18 @@ std::optional<OdometryStep> WheelGyroOdometry::AddTicks(const msgs::WheelTicks& 
     }
     bias_ = standing_sum_ / standing_count_;
   }
+  const double encoder_rate = dt > 0 ? (dr - dl) / config_.track_width_m / dt : 0.0;
+  if (moving && n > 0 && dt > 0 && config_.moving_bias_time_constant_s > 0 &&
+      std::abs(encoder_rate) < config_.straight_max_turn_radps) {
+    bias_ += std::min(1.0, dt / config_.moving_bias_time_constant_s) * (sum / n - encoder_rate - bias_);
+  }
   if (dt > 0) {
     step.v_mps = (dl + dr) / 2.0 / dt;
     if (config_.use_gyro && n > 0) {
       step.omega_radps = moving ? sum / n - bias_ : 0.0;
       step.gyro = true;
     } else {
-      step.omega_radps = (dr - dl) / config_.track_width_m / dt;
+      step.omega_radps = encoder_rate;
     }
     pose_ = DriveArc(pose_, step.v_mps, step.omega_radps, dt);
   }

@@ -1,6 +1,7 @@
 // The chair's odometry (paper section 5.1): distance from the drive-wheel encoders, heading
 // change from the gyro ("gyro corrections"), whose bias is re-estimated whenever the encoders say
-// the chair stands still. Without gyro readings over a step, the encoders' own turn is used.
+// the chair stands still, and slowly, while it drives straight, from the gyro's difference to
+// the encoders' turn rate (their turn errors come from turning: track width, scrub). Without gyro readings over a step, the encoders' own turn is used.
 // Output per encoder reading: the step's (v, omega) for the particle filter's motion model, and
 // the integrated odometric pose.
 #pragma once
@@ -23,6 +24,10 @@ struct WheelGyroOdometryConfig {
   // The bias is the mean of the gyro's readings while standing, over at most this many of them
   // (older ones are forgotten in proportion, so a drifting bias is followed).
   int bias_memory_samples = 3000;
+  // While driving with the encoders' turn rate under straight_max_turn_radps, the bias follows
+  // (gyro - encoder rate) with this time constant; 0: off.
+  double moving_bias_time_constant_s = 30.0;
+  double straight_max_turn_radps = 0.05;
 
   template <class A>
   void Visit(A& a) {
@@ -31,6 +36,8 @@ struct WheelGyroOdometryConfig {
     a("use_gyro", use_gyro);
     a("stationary_s", stationary_s, {0.0, 100.0});
     a("bias_memory_samples", bias_memory_samples, {1, 100000000});
+    a("moving_bias_time_constant_s", moving_bias_time_constant_s, {0.0, 1e6});
+    a("straight_max_turn_radps", straight_max_turn_radps, {0.0, 10.0});
   }
 };
 
