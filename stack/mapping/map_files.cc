@@ -68,6 +68,8 @@ LandmarkMapFile ReadLandmarkMapGeoJson(const std::filesystem::path& file) {
       const io::Json& c = p["covariance_m2"];
       if (!c.is_array() || c.size() != 3) throw InputError(where + ": covariance_m2 is not [xx, xy, yy]");
       l.covariance_m2 << c[0].get<double>(), c[1].get<double>(), c[1].get<double>(), c[2].get<double>();
+    } else {
+      l.covariance_m2.setZero();  // a world's ground truth: exact
     }
     if (p.contains("signature_m")) l.signature_m = number("signature_m");
     else if (p.contains("radius_m")) l.signature_m = number("radius_m");

@@ -20,7 +20,8 @@ struct LandmarkMapFile {
   LandmarkMap landmarks;
 };
 // Reads a file written by LandmarkMapGeoJson (or a world's landmarks.geojson: x_m, y_m, id,
-// radius_m). Throws InputError naming the file and feature for anything malformed.
+// radius_m; its positions are exact, covariance zero). Throws InputError naming the file and
+// feature for anything malformed.
 LandmarkMapFile ReadLandmarkMapGeoJson(const std::filesystem::path& file);
 
 // Reads a JSON file; throws InputError naming it when missing or malformed.
