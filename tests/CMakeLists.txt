@@ -17,3 +17,5 @@ add_test(NAME cli_import_datasets
 set_tests_properties(cli_import_datasets PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli_map_build_eval COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/map_test.sh $<TARGET_FILE:sws>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_localize COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/localize_test.sh $<TARGET_FILE:sws>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -14,5 +14,6 @@ void AddClipCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddMapCommand(CLI::App& app);
 void AddImportCommand(CLI::App& app);
+void AddLocalizeCommand(CLI::App& app);
 
 }  // namespace sws::app

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   sws::app::AddBenchCommand(app);
   sws::app::AddMapCommand(app);
   sws::app::AddImportCommand(app);
+  sws::app::AddLocalizeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

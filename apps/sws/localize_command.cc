@@ -1,0 +1,80 @@
+// `sws localize`: the chair's localization (paper section 5) on a recorded chair log against a
+// landmark map, scored against the log's ground truth (docs/localization.md).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "apps/sws/commands.h"
+#include "apps/sws/progress_bar.h"
+#include "scenarios/localize_run.h"
+#include "stack/common/config.h"
+#include "stack/io/output_files.h"
+
+namespace sws::app {
+
+namespace {
+
+struct LocalizeCommandOptions {
+  scenarios::LocalizeOptions run;
+  std::string config_file;
+  std::string out_dir;
+};
+
+// TUM trajectory format (timestamp x y z qx qy qz qw), readable by evo.
+std::string Tum(const std::vector<scenarios::LocalizedPose>& trajectory) {
+  std::string out = "# timestamp_s x_m y_m z_m qx qy qz qw (map_from_base, sws localize)\n";
+  for (const scenarios::LocalizedPose& p : trajectory) {
+    const double h = p.map_from_base.rotation() / 2;
+    out += fmt::format("{:.6f} {:.4f} {:.4f} 0 0 0 {:.6f} {:.6f}\n", p.stamp.seconds(), p.map_from_base.translation().x(),
+                       p.map_from_base.translation().y(), std::sin(h), std::cos(h));
+  }
+  return out;
+}
+
+void Run(LocalizeCommandOptions& o) {
+  if (!o.config_file.empty()) o.run.config = LoadConfigFile<scenarios::LocalizeConfig>(o.config_file);
+  io::OutputDirectory out(o.out_dir);  // nothing appears in DIR unless every file is written
+  scenarios::LocalizeResult r;
+  {
+    ProgressBar bar("localize", "s");
+    r = scenarios::LocalizeRun(o.run, [&](double done, double total) { bar.Update(done, total); });
+  }
+  nlohmann::ordered_json metrics = r.metrics;
+  metrics["log"] = o.run.log_file.string();
+  metrics["map"] = o.run.map_dir.string();
+  metrics["config"] = JsonArchive::ToJson(o.run.config);
+  out.Add("trajectory.tum", Tum(r.trajectory));
+  out.Add("metrics.json", metrics.dump(2) + "\n");
+  out.Commit();
+  const auto& m = r.metrics;
+  std::printf("localize %s on %s (%d of %d landmarks) -> %s/\n", o.run.log_file.c_str(), o.run.map_dir.c_str(),
+              r.used_landmarks, r.map_landmarks, o.out_dir.c_str());
+  std::printf("  %d sweeps; position error RMSE %.3f m, median %.3f m, max %.3f m; heading RMSE %.4f rad\n", r.sweeps,
+              m["rmse_m"].get<double>(), m["median_error_m"].get<double>(), m["max_error_m"].get<double>(),
+              m["heading_rmse_rad"].get<double>());
+  std::printf("  1D error at %d reference landmarks: median %.3f m, p95 %.3f m (paper, Fig. 16: sub-decimeter)\n",
+              m["reference_landmarks"].get<int>(), m["median_1d_error_m"].get<double>(), m["p95_1d_error_m"].get<double>());
+  std::printf("  lost events %d, localization failures %d; update %.3f ms mean, %.3f ms p99\n", m["lost_events"].get<int>(),
+              m["localization_failures"].get<int>(), m["update_ms_mean"].get<double>(), m["update_ms_p99"].get<double>());
+  std::printf("%s\n", r.metrics.dump().c_str());
+}
+
+}  // namespace
+
+void AddLocalizeCommand(CLI::App& app) {
+  auto o = std::make_shared<LocalizeCommandOptions>();
+  CLI::App* c = app.add_subcommand("localize", "Localize a recorded chair run on a landmark map (particle filter, section 5.4)");
+  c->add_option("log", o->run.log_file, "Chair log (.swslog) from `sws sim record --robot wheelchair`")->required();
+  c->add_option("--map", o->run.map_dir, "Map folder with landmarks.geojson: `sws map build`'s output, or a world's (ground truth)")
+      ->required();
+  c->add_option("--landmark-fraction", o->run.landmark_fraction, "Keep this share of the map's landmarks, chosen by the seed")
+      ->capture_default_str();
+  c->add_option("--seed", o->run.seed, "Seed of the particle filter and the landmark choice")->capture_default_str();
+  c->add_option("--config", o->config_file, "Localization parameters YAML (LocalizeConfig; defaults otherwise)");
+  c->add_option("--out", o->out_dir, "Output folder: trajectory.tum, metrics.json (written only when complete)")->required();
+  c->callback([o] { Run(*o); });
+}
+
+}  // namespace sws::app

@@ -1,0 +1,267 @@
+#include "scenarios/localize_run.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <optional>
+
+#include "stack/common/angle.h"
+#include "stack/common/error.h"
+#include "stack/common/random.h"
+#include "stack/io/swslog_reader.h"
+#include "stack/mapping/map_files.h"
+#include "stack/msgs/pose.h"
+
+namespace sws::scenarios {
+
+namespace {
+
+using nlohmann::ordered_json;
+
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double at = q * static_cast<double>(v.size() - 1);
+  const size_t i = static_cast<size_t>(std::floor(at));
+  const size_t j = std::min(v.size() - 1, i + 1);
+  return v[i] + (at - static_cast<double>(i)) * (v[j] - v[i]);
+}
+
+// A 2D pose track, interpolated (clamped at its ends).
+class Track {
+ public:
+  void Add(Time t, const Rigid2d& p) { samples_.push_back({t, p}); }
+  bool empty() const { return samples_.empty(); }
+  Rigid2d At(Time t) const {
+    const auto it = std::lower_bound(samples_.begin(), samples_.end(), t,
+                                     [](const std::pair<Time, Rigid2d>& s, Time x) { return s.first < x; });
+    if (it == samples_.begin()) return samples_.front().second;
+    if (it == samples_.end()) return samples_.back().second;
+    const auto& [tb, b] = *it;
+    const auto& [ta, a] = *(it - 1);
+    const double f = (t - ta).seconds() / std::max(1e-12, (tb - ta).seconds());
+    return Rigid2d(a.translation() + f * (b.translation() - a.translation()),
+                   a.rotation() + f * WrapAngle(b.rotation() - a.rotation()));
+  }
+  Time back_time() const { return samples_.back().first; }
+
+ private:
+  std::vector<std::pair<Time, Rigid2d>> samples_;
+};
+
+Rigid3d Lift(const Rigid2d& p) { return Rigid3d::FromRollPitchYaw({p.translation().x(), p.translation().y(), 0.0}, 0, 0, p.rotation()); }
+
+GeoOrigin LogOrigin(const io::LogReader& log) {
+  const std::string file = log.path().string();
+  const std::optional<std::string> text = log.Metadata("map_origin");
+  if (!text) throw InputError(file + ": metadata has no 'map_origin' (the map frame's geographic origin)");
+  try {
+    const auto j = nlohmann::json::parse(*text);
+    return {j.at("latitude_deg").get<double>(), j.at("longitude_deg").get<double>(), j.value("altitude_m", 0.0)};
+  } catch (const std::exception& e) {
+    throw InputError(file + ": metadata 'map_origin' is not {latitude_deg, longitude_deg}: " + e.what());
+  }
+}
+
+Rigid3d LidarMount(const io::LogReader& log, const std::string& stream) {
+  const std::string file = log.path().string();
+  try {
+    const auto j = nlohmann::json::parse(log.Metadata("sensor_configs").value_or("{}")).at(stream).at("mount");
+    const auto xyz = j.at("xyz_m").get<std::vector<double>>();
+    const auto rpy = j.value("rpy_rad", std::vector<double>{0, 0, 0});
+    if (xyz.size() != 3 || rpy.size() != 3) throw std::runtime_error("xyz_m and rpy_rad need three numbers");
+    return Rigid3d::FromRollPitchYaw({xyz[0], xyz[1], xyz[2]}, rpy[0], rpy[1], rpy[2]);
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("{}: sensor_configs has no usable mount for '{}': {}", file, stream, e.what()));
+  }
+}
+
+localization::WheelGyroOdometryConfig OdometryConfig(const io::LogReader& log) {
+  localization::WheelGyroOdometryConfig c;
+  try {
+    const auto base = nlohmann::json::parse(log.Metadata("sensor_configs").value_or("{}")).at("base");
+    c.wheel_radius_m = base.at("wheel_radius_m").get<double>();
+    c.track_width_m = base.at("track_width_m").get<double>();
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("{}: sensor_configs has no base wheel_radius_m / track_width_m: {}", log.path().string(), e.what()));
+  }
+  return c;
+}
+
+}  // namespace
+
+LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(double, double)>& progress) {
+  if (!(o.landmark_fraction >= 0.0 && o.landmark_fraction <= 1.0))
+    throw InputError(fmt::format("--landmark-fraction: {} is not within [0, 1]", o.landmark_fraction));
+  const io::LogReader log(o.log_file);
+  const std::string file = o.log_file.string();
+  for (const char* s : {"wheel_ticks", "imu", "servo", "lidar_nodding", "ground_truth"}) {
+    const io::StreamInfo& info = log.Stream(s);  // throws naming the missing stream
+    if (info.count == 0) throw InputError(fmt::format("{}: stream '{}' is empty", file, s));
+  }
+
+  // The map, checked against the log's world, thinned to the landmark fraction.
+  const std::filesystem::path map_file = o.map_dir / "landmarks.geojson";
+  const mapping::LandmarkMapFile map = mapping::ReadLandmarkMapGeoJson(map_file);
+  const GeoOrigin origin = LogOrigin(log);
+  if (std::abs(map.origin.latitude_deg - origin.latitude_deg) > 1e-7 ||
+      std::abs(map.origin.longitude_deg - origin.longitude_deg) > 1e-7)
+    throw InputError(fmt::format("{}: the map's origin ({:.7f}, {:.7f}) is not the log's ({:.7f}, {:.7f}): a map of another world",
+                                 map_file.string(), map.origin.latitude_deg, map.origin.longitude_deg, origin.latitude_deg,
+                                 origin.longitude_deg));
+  std::vector<localization::MapLandmark> landmarks;
+  for (const mapping::Landmark& l : map.landmarks) {
+    localization::MapLandmark m;
+    m.id = l.id;
+    m.mean << l.position_m, l.signature_m;
+    m.covariance.setZero();
+    m.covariance.topLeftCorner<2, 2>() = l.covariance_m2;
+    m.covariance(2, 2) = l.signature_sigma_m * l.signature_sigma_m;
+    landmarks.push_back(m);
+  }
+  RandomStream thinning(o.seed, "landmark_fraction");
+  for (size_t i = landmarks.size(); i > 1; --i)
+    std::swap(landmarks[i - 1], landmarks[static_cast<size_t>(thinning.UniformInt(0, static_cast<int>(i) - 1))]);
+  const std::vector<localization::MapLandmark> reference = landmarks;  // every landmark, for the 1D error
+  landmarks.resize(static_cast<size_t>(std::lround(o.landmark_fraction * static_cast<double>(landmarks.size()))));
+  const localization::LandmarkGrid grid(landmarks);
+
+  // Ground truth: the start, and the score.
+  Track truth;
+  for (const msgs::PoseStamped& p : log.Read<msgs::PoseStamped>("ground_truth"))
+    truth.Add(p.stamp, Rigid2d(p.parent_from_child.translation().head<2>(), p.parent_from_child.Yaw()));
+
+  localization::WheelGyroOdometry odometry(OdometryConfig(log));
+  Track odom;
+  perception::SweepAggregator aggregator(LidarMount(log, "lidar_nodding"), [&](Time t) { return Lift(odom.At(t)); });
+  const Eigen::Vector2d lidar_xy = LidarMount(log, "lidar_nodding").translation().head<2>();
+  localization::PoleParticleFilter filter(grid, o.config.filter, RandomStream(o.seed, "particle_filter"));
+  bool started = false;
+  std::deque<msgs::LaserScan> scans;  // waiting for the odometry to reach their last beam
+  LocalizeResult r;
+  r.map_landmarks = static_cast<int>(map.landmarks.size());
+  r.used_landmarks = static_cast<int>(landmarks.size());
+  std::vector<double> update_ms;
+
+  const auto handle_sweep = [&](const msgs::PointCloud& sweep, Time now) {
+    ++r.sweeps;
+    std::vector<localization::PoleMeasurement> z;
+    for (const perception::SweepPole& p : perception::SegmentSweepPoles(sweep.points_m, lidar_xy, o.config.segmentation))
+      z.push_back(p.z);
+    // The sweep is in the base frame at its end; the filter is at `now`.
+    const Rigid2d now_from_sweep = odom.At(now).inverse() * odom.At(sweep.stamp);
+    const auto t0 = std::chrono::steady_clock::now();
+    filter.Update(z, now_from_sweep);
+    update_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    r.trajectory.push_back({now, filter.MeanPose(), filter.PoseCovariance(), filter.health()});
+  };
+
+  const Time start = log.start_time(), end = log.end_time();
+  io::LogCursor cursor = log.Merge({"wheel_ticks", "imu", "servo", "lidar_nodding"});
+  int64_t count = 0;
+  while (std::optional<io::LogRecord> rec = cursor.Next()) {
+    if (const auto* imu = std::get_if<msgs::Imu>(&rec->message)) {
+      odometry.AddImu(*imu);
+    } else if (const auto* servo = std::get_if<msgs::ServoAngle>(&rec->message)) {
+      aggregator.AddServo(*servo);
+    } else if (const auto* scan = std::get_if<msgs::LaserScan>(&rec->message)) {
+      if (started) scans.push_back(*scan);
+    } else if (const auto* ticks = std::get_if<msgs::WheelTicks>(&rec->message)) {
+      const std::optional<localization::OdometryStep> step = odometry.AddTicks(*ticks);
+      odom.Add(ticks->stamp, odometry.pose());
+      if (!started) {
+        filter.Initialize(truth.At(ticks->stamp), Eigen::Vector3d(o.config.initial_sigma_m * o.config.initial_sigma_m,
+                                                                  o.config.initial_sigma_m * o.config.initial_sigma_m,
+                                                                  o.config.initial_sigma_rad * o.config.initial_sigma_rad)
+                                                      .asDiagonal());
+        started = true;
+        continue;
+      }
+      if (step) filter.Predict(step->v_mps, step->omega_radps, (step->to - step->from).seconds());
+      while (!scans.empty() && scans.front().BeamTime(scans.front().size() - 1) <= ticks->stamp) {
+        for (const msgs::PointCloud& sweep : aggregator.AddScan(scans.front())) handle_sweep(sweep, ticks->stamp);
+        scans.pop_front();
+      }
+      if (progress && ++count % 500 == 0) progress((ticks->stamp - start).seconds(), (end - start).seconds());
+    }
+  }
+  if (r.trajectory.empty()) throw InputError(file + ": no nodding-lidar sweep could be localized (no servo readings or scans?)");
+
+  // Metrics (docs/localization.md).
+  std::vector<double> errors, heading;
+  int lost_events = 0, failures = 0;
+  bool was_lost = false;
+  Time bad_since;
+  bool was_bad = false, in_failure = false;
+  for (const LocalizedPose& p : r.trajectory) {
+    const Rigid2d t = truth.At(p.stamp);
+    const double e = (p.map_from_base.translation() - t.translation()).norm();
+    errors.push_back(e);
+    heading.push_back(WrapAngle(p.map_from_base.rotation() - t.rotation()));
+    lost_events += p.health.lost && !was_lost;
+    was_lost = p.health.lost;
+    const bool bad = e > o.config.failure_error_m || p.health.lost;
+    if (bad && !was_bad) bad_since = p.stamp;
+    if (!bad) in_failure = false;
+    if (bad && !in_failure && (p.stamp - bad_since).seconds() >= o.config.failure_s) {
+      ++failures;
+      in_failure = true;
+    }
+    was_bad = bad;
+  }
+  // The 1D error at reference landmarks (paper section 6.2): for landmarks the chair passes
+  // within the segmentation range, at its closest approach, the estimated distance to the
+  // landmark minus the true one; up to reference_landmarks of them, spread along the run.
+  struct Passing {
+    Time t;
+    double error;
+  };
+  std::vector<Passing> passings;
+  for (const localization::MapLandmark& l : reference) {
+    double best = 1e300;
+    size_t at = 0;
+    for (size_t k = 0; k < r.trajectory.size(); ++k) {
+      const double d = (truth.At(r.trajectory[k].stamp).translation() - l.mean.head<2>()).norm();
+      if (d < best) best = d, at = k;
+    }
+    if (best > o.config.segmentation.max_range_m) continue;
+    const Time t = r.trajectory[at].stamp;
+    passings.push_back({t, std::abs((r.trajectory[at].map_from_base.translation() - l.mean.head<2>()).norm() - best)});
+  }
+  std::sort(passings.begin(), passings.end(), [](const Passing& a, const Passing& b) { return a.t < b.t; });
+  std::vector<double> one_d;
+  const size_t wanted = std::min(passings.size(), static_cast<size_t>(o.config.reference_landmarks));
+  for (size_t i = 0; i < wanted; ++i) one_d.push_back(passings[i * passings.size() / wanted].error);
+
+  double sq = 0, hsq = 0;
+  for (double e : errors) sq += e * e;
+  for (double h : heading) hsq += h * h;
+  double ms_sum = 0;
+  for (double m : update_ms) ms_sum += m;
+  r.metrics = {{"rmse_m", std::sqrt(sq / errors.size())},
+               {"median_1d_error_m", Quantile(one_d, 0.5)},
+               {"p95_1d_error_m", Quantile(one_d, 0.95)},
+               {"max_1d_error_m", one_d.empty() ? 0.0 : *std::max_element(one_d.begin(), one_d.end())},
+               {"reference_landmarks", one_d.size()},
+               {"median_error_m", Quantile(errors, 0.5)},
+               {"p95_error_m", Quantile(errors, 0.95)},
+               {"max_error_m", *std::max_element(errors.begin(), errors.end())},
+               {"heading_rmse_rad", std::sqrt(hsq / heading.size())},
+               {"lost_events", lost_events},
+               {"localization_failures", failures},
+               {"update_ms_mean", ms_sum / update_ms.size()},
+               {"update_ms_p99", Quantile(update_ms, 0.99)},
+               {"updates", update_ms.size()},
+               {"sweeps", r.sweeps},
+               {"map_landmarks", r.map_landmarks},
+               {"used_landmarks", r.used_landmarks},
+               {"landmark_fraction", o.landmark_fraction},
+               {"particles", o.config.filter.particles},
+               {"seed", o.seed}};
+  return r;
+}
+
+}  // namespace sws::scenarios

@@ -1,0 +1,69 @@
+// A localization run on a recorded chair log (paper sections 5.1-5.4, 6.2): wheel + gyro odometry,
+// the nodding lidar's sweeps, pole segmentation on them, and the pole particle filter on a
+// landmark map (a map built by `sws map build`, or a world's ground truth), scored against the
+// log's ground truth when it has one. What `sws localize` runs (docs/localization.md).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "stack/localization/pole_particle_filter.h"
+#include "stack/localization/wheel_gyro_odometry.h"
+#include "stack/perception/sweep_aggregation.h"
+#include "stack/perception/sweep_pole_segmentation.h"
+
+namespace sws::scenarios {
+
+struct LocalizeConfig {
+  localization::PoleParticleFilterConfig filter;
+  perception::SweepPoleSegmentationConfig segmentation;
+  // The start: the log's first ground-truth pose, with this spread of the initial particles.
+  double initial_sigma_m = 0.3;
+  double initial_sigma_rad = 0.05;
+  // A localization failure: the position error above failure_error_m for failure_s, or the lost
+  // flag up for failure_s (docs/localization.md).
+  double failure_error_m = 0.5;
+  double failure_s = 3.0;
+  int reference_landmarks = 30;  // for the 1D error (paper section 6.2)
+
+  template <class A>
+  void Visit(A& a) {
+    a("filter", filter);
+    a("segmentation", segmentation);
+    a("initial_sigma_m", initial_sigma_m, {0.0, 100.0});
+    a("initial_sigma_rad", initial_sigma_rad, {0.0, 3.2});
+    a("failure_error_m", failure_error_m, {0.01, 1000.0});
+    a("failure_s", failure_s, {0.0, 1e6});
+    a("reference_landmarks", reference_landmarks, {1, 100000});
+  }
+};
+
+struct LocalizeOptions {
+  std::filesystem::path log_file;
+  std::filesystem::path map_dir;  // landmarks.geojson inside (a map from `sws map build` or a world)
+  double landmark_fraction = 1.0;  // keep this share of the map's landmarks (seeded)
+  uint64_t seed = 1;
+  LocalizeConfig config;
+};
+
+struct LocalizedPose {
+  Time stamp;
+  Rigid2d map_from_base;
+  Eigen::Matrix3d covariance;
+  localization::LocalizationHealth health;
+};
+
+struct LocalizeResult {
+  std::vector<LocalizedPose> trajectory;  // one per filter update
+  nlohmann::ordered_json metrics;          // the metrics.json keys (docs/localization.md)
+  int map_landmarks = 0, used_landmarks = 0, sweeps = 0;
+};
+
+// Throws InputError for a bad log, map or option (a map of another world, a fraction outside
+// [0, 1], a log without the chair's streams).
+LocalizeResult LocalizeRun(const LocalizeOptions& options, const std::function<void(double, double)>& progress = {});
+
+}  // namespace sws::scenarios

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# sws localize on a short chair drive in the tiny world against the world's own landmarks: the
+# documented files and metrics keys, localized within the stated tolerance, the same seed gives
+# the same metrics, and bad input (a fraction outside [0, 1], a map of another world, a log
+# without the chair's streams, a missing map) gives exit code 2, a message naming what is wrong,
+# and no output folder.
+set -u
+sws="$1"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+
+"$sws" world generate worlds/tiny.yaml --out "$tmp/world" >/dev/null || fail "generate"
+"$sws" world generate worlds/second_block.yaml --out "$tmp/other" >/dev/null || fail "generate another world"
+"$sws" sim record --world worlds/tiny.yaml --robot wheelchair --route 1:2 --seed 3 --out "$tmp/chair.swslog" >/dev/null || fail "record chair"
+"$sws" sim record --world worlds/tiny.yaml --robot trike --route 1:2 --seed 3 --out "$tmp/trike.swslog" >/dev/null || fail "record trike"
+
+"$sws" localize "$tmp/chair.swslog" --map "$tmp/world" --out "$tmp/loc" >"$tmp/loc.txt" 2>&1 || fail "localize: $(cat "$tmp/loc.txt")"
+test -s "$tmp/loc/trajectory.tum" || fail "no trajectory.tum"
+test -s "$tmp/loc/metrics.json" || fail "no metrics.json"
+for key in rmse_m median_1d_error_m p95_1d_error_m max_error_m heading_rmse_rad lost_events localization_failures \
+           update_ms_mean update_ms_p99; do
+  grep -q "\"$key\"" "$tmp/loc/metrics.json" || fail "metrics.json lacks $key"
+done
+# On the world's exact landmarks the chair stays within 0.15 m RMS and is never lost.
+value() { awk -F': ' -v k="\"$1\"" '$1 ~ k { gsub(/,/, "", $2); print $2; exit }' "$tmp/loc/metrics.json"; }
+awk -v r="$(value rmse_m)" 'BEGIN { exit !(r < 0.15) }' || fail "rmse_m $(value rmse_m) >= 0.15 m on the exact map"
+[ "$(value localization_failures)" = 0 ] || fail "localization failures: $(value localization_failures)"
+[ "$(value lost_events)" = 0 ] || fail "lost events: $(value lost_events)"
+"$sws" localize "$tmp/chair.swslog" --map "$tmp/world" --out "$tmp/loc2" >/dev/null 2>&1 || fail "localize again"
+cmp -s "$tmp/loc/trajectory.tum" "$tmp/loc2/trajectory.tum" || fail "same seed, different trajectories"
+
+expect_error() {  # name, out dir, pattern, args...
+  local name="$1" out="$2" pattern="$3"
+  shift 3
+  "$sws" "$@" >"$tmp/out" 2>"$tmp/err"
+  local rc=$?
+  [ "$rc" -eq 2 ] || fail "$name: exit code $rc, expected 2"
+  grep -q -- "$pattern" "$tmp/err" || fail "$name: message lacks '$pattern': $(cat "$tmp/err")"
+  if [ -n "$out" ] && [ -e "$out" ] && [ -n "$(ls -A "$out" 2>/dev/null)" ]; then fail "$name: left output in $out"; fi
+}
+expect_error "fraction above 1" "$tmp/e1" "landmark-fraction" localize "$tmp/chair.swslog" --map "$tmp/world" --landmark-fraction 1.5 --out "$tmp/e1"
+expect_error "map of another world" "$tmp/e2" "another world" localize "$tmp/chair.swslog" --map "$tmp/other" --out "$tmp/e2"
+expect_error "trike log" "$tmp/e3" "no stream .servo." localize "$tmp/trike.swslog" --map "$tmp/world" --out "$tmp/e3"
+expect_error "missing map" "$tmp/e4" "no_such_map" localize "$tmp/chair.swslog" --map "$tmp/no_such_map" --out "$tmp/e4"
+
+[ "$failures" -eq 0 ] && echo "localize: all checks passed"
+exit $((failures > 0))
