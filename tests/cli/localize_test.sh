@@ -6,10 +6,7 @@
 # and no output folder.
 set -u
 sws="$1"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/common.sh"
 
 "$sws" world generate worlds/tiny.yaml --out "$tmp/world" >/dev/null || fail "generate"
 "$sws" world generate worlds/second_block.yaml --out "$tmp/other" >/dev/null || fail "generate another world"
@@ -31,15 +28,6 @@ awk -v r="$(value rmse_m)" 'BEGIN { exit !(r < 0.15) }' || fail "rmse_m $(value 
 "$sws" localize "$tmp/chair.swslog" --map "$tmp/world" --out "$tmp/loc2" >/dev/null 2>&1 || fail "localize again"
 cmp -s "$tmp/loc/trajectory.tum" "$tmp/loc2/trajectory.tum" || fail "same seed, different trajectories"
 
-expect_error() {  # name, out dir, pattern, args...
-  local name="$1" out="$2" pattern="$3"
-  shift 3
-  "$sws" "$@" >"$tmp/out" 2>"$tmp/err"
-  local rc=$?
-  [ "$rc" -eq 2 ] || fail "$name: exit code $rc, expected 2"
-  grep -q -- "$pattern" "$tmp/err" || fail "$name: message lacks '$pattern': $(cat "$tmp/err")"
-  if [ -n "$out" ] && [ -e "$out" ] && [ -n "$(ls -A "$out" 2>/dev/null)" ]; then fail "$name: left output in $out"; fi
-}
 expect_error "fraction above 1" "$tmp/e1" "landmark-fraction" localize "$tmp/chair.swslog" --map "$tmp/world" --landmark-fraction 1.5 --out "$tmp/e1"
 expect_error "map of another world" "$tmp/e2" "another world" localize "$tmp/chair.swslog" --map "$tmp/other" --out "$tmp/e2"
 expect_error "trike log" "$tmp/e3" "no stream .servo." localize "$tmp/trike.swslog" --map "$tmp/world" --out "$tmp/e3"

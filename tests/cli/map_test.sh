@@ -6,10 +6,7 @@
 # map folder.
 set -u
 sws="$1"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/common.sh"
 
 "$sws" world generate worlds/tiny.yaml --out "$tmp/world" >/dev/null || fail "generate"
 "$sws" sim record --world worlds/tiny.yaml --robot trike --route 1:2 --seed 3 --out "$tmp/trike.swslog" >/dev/null || fail "record trike"
@@ -35,15 +32,6 @@ done
 tail -n 1 "$tmp/eval.txt" | grep -q '"route_matches_truth":false' || fail "a partial drive's route matches the truth"
 "$sws" map eval "$tmp/map" --truth "$tmp/world" --map v1 | tail -n 1 | grep -q '"map":"v1"' || fail "eval --map v1"
 
-expect_error() {  # name, out dir, pattern, args...
-  local name="$1" out="$2" pattern="$3"
-  shift 3
-  "$sws" "$@" >"$tmp/out" 2>"$tmp/err"
-  local rc=$?
-  [ "$rc" -eq 2 ] || fail "$name: exit code $rc, expected 2"
-  grep -q -- "$pattern" "$tmp/err" || fail "$name: message lacks '$pattern': $(cat "$tmp/err")"
-  if [ -n "$out" ] && [ -e "$out" ] && [ -n "$(ls -A "$out" 2>/dev/null)" ]; then fail "$name: left output in $out"; fi
-}
 : >"$tmp/empty.swslog"
 expect_error "empty log" "$tmp/m1" "empty.swslog" map build "$tmp/empty.swslog" --out "$tmp/m1"
 expect_error "no side lidar" "$tmp/m2" "lidar_left" map build "$tmp/chair.swslog" --out "$tmp/m2"
