@@ -27,6 +27,9 @@ for v in v1 v2; do
   echo "map $v:"
   $sws map eval "$out/map" --truth "$out/lehigh_loop" --map $v | head -n 6 | tail -n 5
 done
+echo
+# The chair's drive localized on that map (particle filter on the nodding lidar's poles).
+$sws localize "$out/wheelchair_9_to_7.swslog" --map "$out/map" --out "$out/localization" | head -n 4
 cat <<MSG
 
 Paper (section 6): loop ~944 m, 187 poles, ~8.5 % grades, 6 street crossings, 10 destinations.
@@ -41,4 +44,6 @@ Map:           $out/map/  (landmarks_v1.geojson, landmarks.geojson = v2, route.g
                the anchors; v2: the whole drive smoothed (odometry, GPS, anchors, side and rear
                lidars); route: the network from the refined trajectory, crossings suggested.
                Open them in QGIS over lehigh_loop/landmarks.geojson and route.geojson.
+Localization:  $out/localization/  (trajectory.tum for evo, metrics.json: docs/localization.md):
+               the chair's drive on the map v2, scored against its ground truth.
 MSG
