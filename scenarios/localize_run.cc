@@ -136,8 +136,9 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
 
   localization::WheelGyroOdometry odometry(OdometryConfig(log));
   Track odom;
-  perception::SweepAggregator aggregator(LidarMount(log, "lidar_nodding"), [&](Time t) { return Lift(odom.At(t)); });
-  const Eigen::Vector2d lidar_xy = LidarMount(log, "lidar_nodding").translation().head<2>();
+  const Rigid3d base_from_lidar = LidarMount(log, "lidar_nodding");
+  perception::SweepAggregator aggregator(base_from_lidar, [&](Time t) { return Lift(odom.At(t)); });
+  const Eigen::Vector2d lidar_xy = base_from_lidar.translation().head<2>();
   localization::PoleParticleFilter filter(grid, o.config.filter, RandomStream(o.seed, "particle_filter"));
   bool started = false;
   std::deque<msgs::LaserScan> scans;  // waiting for the odometry to reach their last beam
@@ -190,14 +191,17 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
   }
   if (r.trajectory.empty()) throw InputError(file + ": no nodding-lidar sweep could be localized (no servo readings or scans?)");
 
-  // Metrics (docs/localization.md).
+  // Metrics (docs/localization.md), against the true pose at each update.
+  std::vector<Rigid2d> true_pose;
+  for (const LocalizedPose& p : r.trajectory) true_pose.push_back(truth.At(p.stamp));
   std::vector<double> errors, heading;
   int lost_events = 0, failures = 0;
   bool was_lost = false;
   Time bad_since;
   bool was_bad = false, in_failure = false;
-  for (const LocalizedPose& p : r.trajectory) {
-    const Rigid2d t = truth.At(p.stamp);
+  for (size_t k = 0; k < r.trajectory.size(); ++k) {
+    const LocalizedPose& p = r.trajectory[k];
+    const Rigid2d& t = true_pose[k];
     const double e = (p.map_from_base.translation() - t.translation()).norm();
     errors.push_back(e);
     heading.push_back(WrapAngle(p.map_from_base.rotation() - t.rotation()));
@@ -219,17 +223,25 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
     Time t;
     double error;
   };
-  std::vector<Passing> passings;
-  for (const localization::MapLandmark& l : reference) {
-    double best = 1e300;
-    size_t at = 0;
-    for (size_t k = 0; k < r.trajectory.size(); ++k) {
-      const double d = (truth.At(r.trajectory[k].stamp).translation() - l.mean.head<2>()).norm();
-      if (d < best) best = d, at = k;
+  // Each landmark's closest approach, looking only at the landmarks in range of each true pose.
+  const localization::LandmarkGrid reference_grid(reference);
+  std::vector<double> closest(reference.size(), 1e300);
+  std::vector<size_t> closest_at(reference.size(), 0);
+  std::vector<int> in_range;
+  for (size_t k = 0; k < true_pose.size(); ++k) {
+    in_range.clear();
+    reference_grid.Query(true_pose[k].translation(), o.config.segmentation.max_range_m, &in_range);
+    for (int j : in_range) {
+      const double d = (true_pose[k].translation() - reference_grid[static_cast<size_t>(j)].mean.head<2>()).norm();
+      if (d < closest[static_cast<size_t>(j)]) closest[static_cast<size_t>(j)] = d, closest_at[static_cast<size_t>(j)] = k;
     }
-    if (best > o.config.segmentation.max_range_m) continue;
-    const Time t = r.trajectory[at].stamp;
-    passings.push_back({t, std::abs((r.trajectory[at].map_from_base.translation() - l.mean.head<2>()).norm() - best)});
+  }
+  std::vector<Passing> passings;
+  for (size_t j = 0; j < reference.size(); ++j) {
+    if (closest[j] > o.config.segmentation.max_range_m) continue;
+    const size_t at = closest_at[j];
+    const double estimated = (r.trajectory[at].map_from_base.translation() - reference[j].mean.head<2>()).norm();
+    passings.push_back({r.trajectory[at].stamp, std::abs(estimated - closest[j])});
   }
   std::sort(passings.begin(), passings.end(), [](const Passing& a, const Passing& b) { return a.t < b.t; });
   std::vector<double> one_d;

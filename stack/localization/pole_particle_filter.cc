@@ -25,7 +25,6 @@ void PoleParticleFilter::Initialize(const Rigid2d& pose, const Eigen::Matrix3d& 
     p.overrides.reset();
   }
   window_.clear();
-  nis_window_.clear();
   health_ = {};
 }
 
@@ -110,16 +109,13 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   }
   health_.associated = associated[top];
   health_.effective_particles = 1.0 / sum2;
-  window_.push_back({health_.observations, health_.associated});
-  nis_window_.push_back({nis[top], associated[top]});
+  window_.push_back({health_.observations, health_.associated, nis[top]});
   while (static_cast<int>(window_.size()) > config_.health_window) window_.pop_front();
-  while (static_cast<int>(nis_window_.size()) > config_.health_window) nis_window_.pop_front();
-  int seen = 0, matched = 0, nis_count = 0;
+  int seen = 0, matched = 0;
   double nis_sum = 0.0;
-  for (const auto& [o, a] : window_) seen += o, matched += a;
-  for (const auto& [s, n] : nis_window_) nis_sum += s, nis_count += n;
+  for (const WindowEntry& e : window_) seen += e.observations, matched += e.associated, nis_sum += e.nis_sum;
   health_.associated_fraction = seen > 0 ? static_cast<double>(matched) / seen : 0.0;
-  health_.mean_nis = nis_count > 0 ? nis_sum / nis_count : 0.0;
+  health_.mean_nis = matched > 0 ? nis_sum / matched : 0.0;
   health_.lost = seen >= config_.lost_min_observations && health_.associated_fraction < config_.lost_min_associated;
 
   if (health_.effective_particles < config_.resample_ess_fraction * static_cast<double>(particles_.size())) Resample();

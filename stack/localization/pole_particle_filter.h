@@ -112,8 +112,11 @@ class PoleParticleFilter {
   Eigen::Matrix3d q_;
   std::vector<Particle> particles_;
   LocalizationHealth health_;
-  std::deque<std::pair<int, int>> window_;            // (observations, associated) per update
-  std::deque<std::pair<double, int>> nis_window_;     // (sum of NIS, associations) per update
+  struct WindowEntry {
+    int observations = 0, associated = 0;  // by the most likely particle
+    double nis_sum = 0.0;                  // of its associations
+  };
+  std::deque<WindowEntry> window_;  // the last health_window updates
   std::vector<int> nearby_;                            // scratch
 };
 

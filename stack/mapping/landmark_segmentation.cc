@@ -79,7 +79,6 @@ std::vector<perception::Cluster> Clusters(const perception::Points3& points, con
                                  : perception::EuclideanClustersPcl(points, config.clustering);
 }
 
-
 }  // namespace
 
 std::vector<perception::Cluster> PoleColumns(const perception::Points3& points, const perception::Cluster& cluster,
@@ -262,10 +261,11 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const 
       candidates.push_back(c);
       return verdict;
     };
+    // Stems are searched from the lidar at the window's middle scan.
+    const Eigen::Vector2d viewpoint = (track.At(scans[scans.size() / 2].stamp).MapFromBase() * base_from_sensor.translation()).head<2>();
     for (WindowCluster& w : clusters) {
       std::sort(w.indices.begin(), w.indices.end());
       if (evaluate(w, w.indices, false) == perception::GateVerdict::kPole || !config.recover_stems || !plane) continue;
-      const Eigen::Vector2d viewpoint = (track.At(scans[scans.size() / 2].stamp).MapFromBase() * base_from_sensor.translation()).head<2>();
       for (const perception::Cluster& column : PoleColumns(above, w.indices, *plane, config, viewpoint))
         evaluate(w, column, true);
     }
