@@ -6,4 +6,4 @@ sws_library(scenarios_record
 # Localization runs on chair logs (sws localize).
 sws_library(scenarios_localize
   SOURCES localize_run.cc
-  DEPS stack_localization stack_perception stack_perception_2d stack_mapping stack_log fmt::fmt nlohmann_json::nlohmann_json)
+  DEPS stack_localization stack_perception stack_perception_2d stack_mapping stack_log worlds fmt::fmt nlohmann_json::nlohmann_json)

@@ -14,6 +14,8 @@
 #include "stack/io/swslog_reader.h"
 #include "stack/mapping/map_files.h"
 #include "stack/msgs/pose.h"
+#include "worlds/world_generator.h"
+#include "worlds/world_spec.h"
 
 namespace sws::scenarios {
 
@@ -91,6 +93,19 @@ localization::WheelGyroOdometryConfig OdometryConfig(const io::LogReader& log) {
   return c;
 }
 
+// The true poles of the log's world, regenerated from the spec and seed a simulated log records;
+// empty for a log without them (a real recording).
+std::vector<Eigen::Vector2d> TruePoles(const io::LogReader& log) {
+  const std::optional<std::string> spec = log.Metadata("world_spec");
+  const std::optional<std::string> seed = log.Metadata("world_seed");
+  if (!spec || !seed) return {};
+  const worlds::World world = worlds::GenerateWorld(worlds::ParseWorldSpec(*spec, log.path().string() + ":world_spec"),
+                                                    std::stoull(*seed));
+  std::vector<Eigen::Vector2d> poles;
+  for (const worlds::Pole& p : world.poles) poles.push_back(p.position);
+  return poles;
+}
+
 }  // namespace
 
 LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(double, double)>& progress) {
@@ -134,7 +149,9 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
   for (const msgs::PoseStamped& p : log.Read<msgs::PoseStamped>("ground_truth"))
     truth.Add(p.stamp, Rigid2d(p.parent_from_child.translation().head<2>(), p.parent_from_child.Yaw()));
 
-  localization::WheelGyroOdometry odometry(OdometryConfig(log));
+  localization::WheelGyroOdometryConfig odometry_config = OdometryConfig(log);
+  odometry_config.moving_bias_time_constant_s = o.config.gyro_bias_time_constant_s;
+  localization::WheelGyroOdometry odometry(odometry_config);
   Track odom;
   const Rigid3d base_from_lidar = LidarMount(log, "lidar_nodding");
   perception::SweepAggregator aggregator(base_from_lidar, [&](Time t) { return Lift(odom.At(t)); });
@@ -181,7 +198,7 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
         started = true;
         continue;
       }
-      if (step) filter.Predict(step->v_mps, step->omega_radps, (step->to - step->from).seconds());
+      if (step) filter.Predict(step->v_mps, step->omega_radps, (step->to - step->from).seconds(), step->slipping);
       while (!scans.empty() && scans.front().BeamTime(scans.front().size() - 1) <= ticks->stamp) {
         for (const msgs::PointCloud& sweep : aggregator.AddScan(scans.front())) handle_sweep(sweep, ticks->stamp);
         scans.pop_front();
@@ -216,32 +233,42 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
     }
     was_bad = bad;
   }
-  // The 1D error at reference landmarks (paper section 6.2): for landmarks the chair passes
-  // within the segmentation range, at its closest approach, the estimated distance to the
-  // landmark minus the true one; up to reference_landmarks of them, spread along the run.
+  // The 1D error at reference landmarks (paper section 6.2, Fig. 16): beside a pole the chair
+  // passes within the segmentation range, at its closest approach, the distance from the
+  // localized pose to the map's landmark minus the true distance to the true pole. Like the
+  // paper's tape measure this is relative to the map, so an error the map shares with the
+  // chair's pose cancels. The poles are the world's (the landmarks of the whole map when the log
+  // has no world), each paired with the nearest map landmark within match_radius_m; up to
+  // reference_landmarks of them, spread along the run.
+  std::vector<Eigen::Vector2d> poles = TruePoles(log);
+  if (poles.empty())
+    for (const localization::MapLandmark& l : reference) poles.push_back(l.mean.head<2>());
+  const localization::LandmarkGrid reference_grid(reference);
   struct Passing {
     Time t;
     double error;
   };
-  // Each landmark's closest approach, looking only at the landmarks in range of each true pose.
-  const localization::LandmarkGrid reference_grid(reference);
-  std::vector<double> closest(reference.size(), 1e300);
-  std::vector<size_t> closest_at(reference.size(), 0);
-  std::vector<int> in_range;
-  for (size_t k = 0; k < true_pose.size(); ++k) {
-    in_range.clear();
-    reference_grid.Query(true_pose[k].translation(), o.config.segmentation.max_range_m, &in_range);
-    for (int j : in_range) {
-      const double d = (true_pose[k].translation() - reference_grid[static_cast<size_t>(j)].mean.head<2>()).norm();
-      if (d < closest[static_cast<size_t>(j)]) closest[static_cast<size_t>(j)] = d, closest_at[static_cast<size_t>(j)] = k;
-    }
-  }
   std::vector<Passing> passings;
-  for (size_t j = 0; j < reference.size(); ++j) {
-    if (closest[j] > o.config.segmentation.max_range_m) continue;
-    const size_t at = closest_at[j];
-    const double estimated = (r.trajectory[at].map_from_base.translation() - reference[j].mean.head<2>()).norm();
-    passings.push_back({r.trajectory[at].stamp, std::abs(estimated - closest[j])});
+  std::vector<int> near;
+  for (const Eigen::Vector2d& pole : poles) {
+    near.clear();
+    reference_grid.Query(pole, o.config.reference_match_radius_m, &near);
+    int mapped = -1;
+    for (int j : near)
+      if (mapped < 0 || (reference_grid[static_cast<size_t>(j)].mean.head<2>() - pole).norm() <
+                            (reference_grid[static_cast<size_t>(mapped)].mean.head<2>() - pole).norm())
+        mapped = j;
+    if (mapped < 0) continue;  // not in the map
+    double closest = 1e300;
+    size_t at = 0;
+    for (size_t k = 0; k < true_pose.size(); ++k) {
+      const double d = (true_pose[k].translation() - pole).norm();
+      if (d < closest) closest = d, at = k;
+    }
+    if (closest > o.config.segmentation.max_range_m) continue;
+    const double estimated =
+        (r.trajectory[at].map_from_base.translation() - reference_grid[static_cast<size_t>(mapped)].mean.head<2>()).norm();
+    passings.push_back({r.trajectory[at].stamp, std::abs(estimated - closest)});
   }
   std::sort(passings.begin(), passings.end(), [](const Passing& a, const Passing& b) { return a.t < b.t; });
   std::vector<double> one_d;
@@ -263,6 +290,7 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
                {"max_error_m", *std::max_element(errors.begin(), errors.end())},
                {"heading_rmse_rad", std::sqrt(hsq / heading.size())},
                {"lost_events", lost_events},
+               {"recoveries", r.trajectory.back().health.recoveries},
                {"localization_failures", failures},
                {"update_ms_mean", ms_sum / update_ms.size()},
                {"update_ms_p99", Quantile(update_ms, 0.99)},

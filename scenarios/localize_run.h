@@ -20,6 +20,9 @@ namespace sws::scenarios {
 struct LocalizeConfig {
   localization::PoleParticleFilterConfig filter;
   perception::SweepPoleSegmentationConfig segmentation;
+  // The odometry's gyro-bias follow while driving straight (WheelGyroOdometryConfig; the wheel
+  // radius and track come from the log).
+  double gyro_bias_time_constant_s = 30.0;
   // The start: the log's first ground-truth pose, with this spread of the initial particles.
   double initial_sigma_m = 0.3;
   double initial_sigma_rad = 0.05;
@@ -28,16 +31,19 @@ struct LocalizeConfig {
   double failure_error_m = 0.5;
   double failure_s = 3.0;
   int reference_landmarks = 30;  // for the 1D error (paper section 6.2)
+  double reference_match_radius_m = 0.5;  // a true pole's map landmark, for the 1D error
 
   template <class A>
   void Visit(A& a) {
     a("filter", filter);
     a("segmentation", segmentation);
+    a("gyro_bias_time_constant_s", gyro_bias_time_constant_s, {0.0, 1e6});
     a("initial_sigma_m", initial_sigma_m, {0.0, 100.0});
     a("initial_sigma_rad", initial_sigma_rad, {0.0, 3.2});
     a("failure_error_m", failure_error_m, {0.01, 1000.0});
     a("failure_s", failure_s, {0.0, 1e6});
     a("reference_landmarks", reference_landmarks, {1, 100000});
+    a("reference_match_radius_m", reference_match_radius_m, {0.01, 10.0});
   }
 };
 

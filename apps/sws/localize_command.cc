@@ -33,6 +33,23 @@ std::string Tum(const std::vector<scenarios::LocalizedPose>& trajectory) {
   return out;
 }
 
+// One row per filter update: the pose, its spread and the localization health
+// (docs/localization.md), for a spreadsheet, sqlite3 or pandas.
+std::string HealthCsv(const std::vector<scenarios::LocalizedPose>& trajectory) {
+  std::string out =
+      "t_s,x_m,y_m,yaw_rad,sigma_x_m,sigma_y_m,sigma_yaw_rad,observations,associated,expected,associated_fraction,"
+      "seen_fraction,mean_nis,spread_m,effective_particles,recoveries,lost\n";
+  for (const scenarios::LocalizedPose& p : trajectory) {
+    const localization::LocalizationHealth& h = p.health;
+    out += fmt::format("{:.3f},{:.4f},{:.4f},{:.5f},{:.4f},{:.4f},{:.5f},{},{},{},{:.3f},{:.3f},{:.3f},{:.4f},{:.1f},{},{}\n", p.stamp.seconds(),
+                       p.map_from_base.translation().x(), p.map_from_base.translation().y(), p.map_from_base.rotation(),
+                       std::sqrt(p.covariance(0, 0)), std::sqrt(p.covariance(1, 1)), std::sqrt(p.covariance(2, 2)),
+                       h.observations, h.associated, h.expected, h.associated_fraction, h.seen_fraction, h.mean_nis, h.spread_m,
+                       h.effective_particles, h.recoveries, h.lost ? 1 : 0);
+  }
+  return out;
+}
+
 void Run(LocalizeCommandOptions& o) {
   if (!o.config_file.empty()) o.run.config = LoadConfigFile<scenarios::LocalizeConfig>(o.config_file);
   io::OutputDirectory out(o.out_dir);  // nothing appears in DIR unless every file is written
@@ -46,6 +63,7 @@ void Run(LocalizeCommandOptions& o) {
   metrics["map"] = o.run.map_dir.string();
   metrics["config"] = JsonArchive::ToJson(o.run.config);
   out.Add("trajectory.tum", Tum(r.trajectory));
+  out.Add("health.csv", HealthCsv(r.trajectory));
   out.Add("metrics.json", metrics.dump(2) + "\n");
   out.Commit();
   const auto& m = r.metrics;
@@ -73,7 +91,7 @@ void AddLocalizeCommand(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--seed", o->run.seed, "Seed of the particle filter and the landmark choice")->capture_default_str();
   c->add_option("--config", o->config_file, "Localization parameters YAML (LocalizeConfig; defaults otherwise)");
-  c->add_option("--out", o->out_dir, "Output folder: trajectory.tum, metrics.json (written only when complete)")->required();
+  c->add_option("--out", o->out_dir, "Output folder: trajectory.tum, health.csv, metrics.json (written only when complete)")->required();
   c->callback([o] { Run(*o); });
 }
 

@@ -28,8 +28,35 @@ void PoleParticleFilter::Initialize(const Rigid2d& pose, const Eigen::Matrix3d& 
   health_ = {};
 }
 
-void PoleParticleFilter::Predict(double v_mps, double omega_radps, double dt_s) {
-  for (Particle& p : particles_) p.pose = motion_.Sample(p.pose, v_mps, omega_radps, dt_s, random_);
+void PoleParticleFilter::Predict(double v_mps, double omega_radps, double dt_s, bool slipping) {
+  if (slipping && !slipping_)
+    for (Particle& p : particles_) p.slip_ratio = random_.Uniform(-1.0, 1.0) * config_.motion.max_slip_ratio;
+  slipping_ = slipping;
+  for (Particle& p : particles_)
+    p.pose = motion_.Sample(p.pose, v_mps * (slipping ? 1.0 - p.slip_ratio : 1.0), omega_radps, dt_s, random_);
+}
+
+int PoleParticleFilter::Associate(const Particle& p, const Rigid2d& sensor, const PoleMeasurement& z,
+                                  const std::vector<int>& candidates, PoleLikelihood* best_like,
+                                  PredictedPole* best_prediction) const {
+  int best = -1;
+  for (int j : candidates) {
+    const LandmarkState s = StateOf(p, j);
+    const PredictedPole predicted = PredictPole(sensor, s.mean);
+    const PoleLikelihood like = PoleWeight(z, predicted, s.covariance, q_);
+    if (like.mahalanobis2 <= config_.association_gate_chi2 && (best < 0 || like.weight > best_like->weight)) {
+      best = j;
+      *best_like = like;
+      *best_prediction = predicted;
+    }
+  }
+  return best;
+}
+
+PoleParticleFilter::LandmarkState PoleParticleFilter::Refined(const LandmarkState& s, const PoleMeasurement& z,
+                                                              const PredictedPole& prediction, const PoleLikelihood& like) {
+  const Eigen::Matrix3d gain = s.covariance * prediction.h.transpose() * like.innovation_covariance.inverse();
+  return {s.mean + gain * Innovation(z, prediction.z), (Eigen::Matrix3d::Identity() - gain * prediction.h) * s.covariance};
 }
 
 PoleParticleFilter::LandmarkState PoleParticleFilter::StateOf(const Particle& p, int index) const {
@@ -47,32 +74,24 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   for (const PoleMeasurement& z : observations)
     if (z(0) <= config_.max_range_m) usable.push_back(&z);
   health_.observations = static_cast<int>(usable.size());
-  if (usable.empty() || particles_.empty()) return health_;
+  if (particles_.empty()) return health_;
+  // An update without observations leaves the weights alone but still enters the health window,
+  // so that old evidence ages out while the chair passes a stretch with no pole.
 
   // What an observation the map does not explain is worth: Eq. 20 at the gate for Q alone.
   const double clutter_log_weight = -0.5 * config_.association_gate_chi2 - 0.5 * std::log((2.0 * M_PI * q_).determinant());
   std::vector<int> associated(particles_.size(), 0);
   std::vector<double> nis(particles_.size(), 0.0);
-  for (size_t k = 0; k < particles_.size(); ++k) {
+  for (size_t k = 0; k < particles_.size() && !usable.empty(); ++k) {
     Particle& p = particles_[k];
     const Rigid2d sensor = p.pose * base_from_sensor;
     nearby_.clear();
     map_.Query(sensor.translation(), config_.max_range_m + 1.0, &nearby_);
     std::shared_ptr<Overrides> owned;  // this particle's own copy, made at its first landmark update
     for (const PoleMeasurement* z : usable) {
-      int best = -1;
       PoleLikelihood best_like;
       PredictedPole best_prediction;
-      for (int j : nearby_) {
-        const LandmarkState s = StateOf(p, j);
-        const PredictedPole predicted = PredictPole(sensor, s.mean);
-        const PoleLikelihood like = PoleWeight(*z, predicted, s.covariance, q_);
-        if (like.mahalanobis2 <= config_.association_gate_chi2 && (best < 0 || like.weight > best_like.weight)) {
-          best = j;
-          best_like = like;
-          best_prediction = predicted;
-        }
-      }
+      const int best = Associate(p, sensor, *z, nearby_, &best_like, &best_prediction);
       if (best < 0) {
         p.log_weight += clutter_log_weight;
         continue;
@@ -82,11 +101,7 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
       nis[k] += best_like.mahalanobis2 / 3.0;
       if (!config_.update_landmarks) continue;
       // The particle's EKF update of the landmark it saw (FastSLAM).
-      const LandmarkState s = StateOf(p, best);
-      const Eigen::Matrix3d gain = s.covariance * best_prediction.h.transpose() * best_like.innovation_covariance.inverse();
-      LandmarkState updated;
-      updated.mean = s.mean + gain * Innovation(*z, best_prediction.z);
-      updated.covariance = (Eigen::Matrix3d::Identity() - gain * best_prediction.h) * s.covariance;
+      const LandmarkState updated = Refined(StateOf(p, best), *z, best_prediction, best_like);
       if (!owned) {
         owned = p.overrides ? std::make_shared<Overrides>(*p.overrides) : std::make_shared<Overrides>();
         p.overrides = owned;
@@ -109,19 +124,98 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   }
   health_.associated = associated[top];
   health_.effective_particles = 1.0 / sum2;
-  window_.push_back({health_.observations, health_.associated, nis[top]});
-  while (static_cast<int>(window_.size()) > config_.health_window) window_.pop_front();
-  int seen = 0, matched = 0;
-  double nis_sum = 0.0;
-  for (const WindowEntry& e : window_) seen += e.observations, matched += e.associated, nis_sum += e.nis_sum;
-  health_.associated_fraction = seen > 0 ? static_cast<double>(matched) / seen : 0.0;
-  health_.mean_nis = matched > 0 ? nis_sum / matched : 0.0;
-  health_.lost = seen >= config_.lost_min_observations && health_.associated_fraction < config_.lost_min_associated;
 
-  if (health_.effective_particles < config_.resample_ess_fraction * static_cast<double>(particles_.size())) Resample();
+  // What the most likely particle sees: the landmarks it associated, those it expected in view,
+  // and the near misses.
+  const Particle& best = particles_[top];
+  const Rigid2d sensor = best.pose * base_from_sensor;
+  nearby_.clear();
+  map_.Query(sensor.translation(), config_.max_range_m + 1.0, &nearby_);
+  std::vector<int> seen_landmarks;
+  std::vector<const PoleMeasurement*> unexplained;
+  for (const PoleMeasurement* z : usable) {
+    PoleLikelihood like;
+    PredictedPole prediction;
+    const int j = Associate(best, sensor, *z, nearby_, &like, &prediction);
+    if (j >= 0) seen_landmarks.push_back(j);
+    else unexplained.push_back(z);
+  }
+  int expected = 0, seen = 0;
+  for (int j : nearby_) {
+    const PredictedPole p = PredictPole(sensor, StateOf(best, j).mean);
+    if (p.z(0) > config_.expected_range_m || std::abs(p.z(1)) > config_.field_of_view_rad / 2) continue;
+    ++expected;
+    seen += std::find(seen_landmarks.begin(), seen_landmarks.end(), j) != seen_landmarks.end();
+  }
+  health_.expected = expected;
+  std::vector<std::pair<const PoleMeasurement*, int>> near_misses;
+  std::vector<int> near;
+  for (const PoleMeasurement* z : unexplained) {
+    const Eigen::Vector2d at = sensor * Eigen::Vector2d((*z)(0) * std::cos((*z)(1)), (*z)(0) * std::sin((*z)(1)));
+    near.clear();
+    map_.Query(at, config_.recovery_radius_m, &near);
+    for (int j : near) {
+      const LandmarkState l = StateOf(best, j);
+      const bool same_signature = std::abs((*z)(2) - l.mean(2)) <= 3.0 * std::sqrt(q_(2, 2) + l.covariance(2, 2));
+      if (same_signature && std::find(seen_landmarks.begin(), seen_landmarks.end(), j) == seen_landmarks.end())
+        near_misses.push_back({z, j});
+    }
+  }
+  if (health_.associated > 0) miss_streak_ = 0;
+  else if (expected > 0 && !near_misses.empty()) ++miss_streak_;
+
+  window_.push_back({health_.observations, health_.associated, expected, seen, nis[top]});
+  while (static_cast<int>(window_.size()) > config_.health_window) window_.pop_front();
+  int observed = 0, matched = 0, expected_sum = 0, seen_sum = 0;
+  double nis_sum = 0.0;
+  for (const WindowEntry& e : window_)
+    observed += e.observations, matched += e.associated, expected_sum += e.expected, seen_sum += e.seen, nis_sum += e.nis_sum;
+  health_.associated_fraction = observed > 0 ? static_cast<double>(matched) / observed : 0.0;
+  health_.seen_fraction = expected_sum > 0 ? static_cast<double>(seen_sum) / expected_sum : 0.0;
+  health_.mean_nis = matched > 0 ? nis_sum / matched : 0.0;
+  const bool unexplained_observations =
+      observed >= config_.lost_min_observations && health_.associated_fraction < config_.lost_min_associated;
+  const bool unseen_map = expected_sum >= config_.lost_min_observations && health_.seen_fraction < config_.lost_min_associated;
+  health_.lost = unexplained_observations && unseen_map;
+
+  if (miss_streak_ >= config_.recovery_after_updates && unseen_map && !near_misses.empty() && config_.recovery_fraction > 0.0) {
+    Reanchor(near_misses, base_from_sensor);
+    miss_streak_ = 0;
+    ++health_.recoveries;
+  }
+  if (!usable.empty() &&
+      health_.effective_particles < config_.resample_ess_fraction * static_cast<double>(particles_.size()))
+    Resample();
   const Eigen::Matrix3d cov = PoseCovariance();
   health_.spread_m = std::sqrt(std::max(0.0, cov(0, 0) + cov(1, 1)));
   return health_;
+}
+
+void PoleParticleFilter::Reanchor(const std::vector<std::pair<const PoleMeasurement*, int>>& near_misses,
+                                  const Rigid2d& base_from_sensor) {
+  // The least likely particles go; each new one takes a near miss in turn, the heading of a
+  // particle drawn from the set, and sits where the sensor sees that landmark at exactly the
+  // observed range and bearing.
+  std::vector<size_t> order(particles_.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return particles_[a].log_weight < particles_[b].log_weight; });
+  const Particle best = particles_[order.back()];
+  const size_t count = static_cast<size_t>(std::lround(config_.recovery_fraction * static_cast<double>(particles_.size())));
+  for (size_t i = 0; i < count && i + 1 < order.size(); ++i) {
+    const auto& [z, j] = near_misses[i % near_misses.size()];
+    const Particle& donor = particles_[order[static_cast<size_t>(random_.UniformInt(0, static_cast<int>(order.size()) - 1))]];
+    const double heading = donor.pose.rotation();
+    const double sensor_heading = heading + base_from_sensor.rotation();
+    const double range = (*z)(0) + config_.range_sigma_m * random_.Normal();
+    const double bearing = (*z)(1) + config_.bearing_sigma_rad * random_.Normal();
+    const Eigen::Vector2d sensor_xy =
+        StateOf(best, j).mean.head<2>() - range * Eigen::Vector2d(std::cos(sensor_heading + bearing), std::sin(sensor_heading + bearing));
+    Particle& p = particles_[order[i]];
+    p = best;
+    p.pose = Rigid2d(sensor_xy - Eigen::Rotation2Dd(heading) * base_from_sensor.translation(), heading);
+  }
+  // Every particle equally likely: the next observations decide.
+  for (Particle& p : particles_) p.log_weight = -std::log(static_cast<double>(particles_.size()));
 }
 
 void PoleParticleFilter::Resample() {

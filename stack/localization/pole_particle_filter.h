@@ -10,6 +10,17 @@
 // does not explain). Resampling is systematic, when the effective sample size falls below a
 // fraction of the particles. Output: the weighted mean pose and its covariance, and a health
 // record that tells a stale or wrong map from a good one.
+// Health looks both ways: the share of observations the map explains (low with clutter, a
+// thinned map, or when lost) and the share of the map's landmarks in view that were seen (low
+// with occlusion, or when lost). Lost needs both low: clutter alone or occlusion alone is not.
+// Re-anchoring (sensor resetting, Lenser and Veloso 2000): a wheel slip or a long coast can leave
+// the whole particle set off by more than the association gate, so that no particle ever
+// associates again. When, for recovery_after_updates updates with observations, the most likely
+// particle associated nothing although map landmarks were in view, and an observation lies
+// within recovery_radius_m of a map landmark of the same signature ("near miss"), and most of
+// the landmarks expected in view over the health window went unseen (one occluded pole is not
+// enough), a share of the particles is redrawn at the poses that make each near miss an exact
+// sighting.
 #pragma once
 
 #include <deque>
@@ -41,12 +52,22 @@ struct PoleParticleFilterConfig {
   // then pulls the landmarks into its own frame and the map stops correcting it (synthetic
   // sidewalk test: 10-20 cm error with updates, 0.3-3 cm without, from the same start).
   bool update_landmarks = false;
+
   double resample_ess_fraction = 0.5;
   // Health over the last health_window updates with observations: lost when at least
-  // lost_min_observations were made and fewer than lost_min_associated of them were associated.
+  // lost_min_observations were made and fewer than lost_min_associated of them were associated,
+  // and at least lost_min_observations map landmarks were expected in view (within
+  // expected_range_m and the field of view) and fewer than lost_min_associated of them were seen.
+  // Where the map has nothing in view the chair coasts on odometry; that is not lost.
   int health_window = 20;
   int lost_min_observations = 10;
   double lost_min_associated = 0.3;
+  double expected_range_m = 8.0;
+  double field_of_view_rad = 4.71;  // the nodding Hokuyo's 270 degrees
+  // Re-anchoring (see above); recovery_fraction 0 turns it off.
+  int recovery_after_updates = 3;
+  double recovery_radius_m = 1.5;
+  double recovery_fraction = 0.5;
 
   template <class A>
   void Visit(A& a) {
@@ -58,17 +79,26 @@ struct PoleParticleFilterConfig {
     a("max_range_m", max_range_m, {0.1, 1000.0});
     a("association_gate_chi2", association_gate_chi2, {0.01, 1000.0});
     a("update_landmarks", update_landmarks);
+
     a("resample_ess_fraction", resample_ess_fraction, {0.0, 1.0});
     a("health_window", health_window, {1, 100000});
     a("lost_min_observations", lost_min_observations, {1, 100000});
     a("lost_min_associated", lost_min_associated, {0.0, 1.0});
+    a("expected_range_m", expected_range_m, {0.1, 1000.0});
+    a("field_of_view_rad", field_of_view_rad, {0.01, 6.3});
+    a("recovery_after_updates", recovery_after_updates, {1, 100000});
+    a("recovery_radius_m", recovery_radius_m, {0.0, 100.0});
+    a("recovery_fraction", recovery_fraction, {0.0, 1.0});
   }
 };
 
 struct LocalizationHealth {
   int observations = 0;            // in this update
   int associated = 0;              // by the most likely particle
-  double associated_fraction = 0;  // over the health window
+  int expected = 0;                // map landmarks in view of the most likely particle
+  double associated_fraction = 0;  // of the observations, over the health window
+  double seen_fraction = 0;        // of the expected landmarks, over the health window
+  int recoveries = 0;              // re-anchorings so far
   double mean_nis = 0;             // mean (z - z_j)' Q_j^-1 (z - z_j) / 3 of the associations in the window (about 1 when consistent)
   double spread_m = 0;             // sqrt of the trace of the particles' xy covariance
   double effective_particles = 0;  // 1 / sum w^2 after the update
@@ -81,8 +111,8 @@ class PoleParticleFilter {
 
   // Particles drawn around `pose` with the given covariance of (x, y, theta).
   void Initialize(const Rigid2d& pose, const Eigen::Matrix3d& covariance);
-  // Odometry (v, omega) over dt_s.
-  void Predict(double v_mps, double omega_radps, double dt_s);
+  // Odometry (v, omega) over dt_s, and whether a wheel slipped (OdometryStep::slipping).
+  void Predict(double v_mps, double omega_radps, double dt_s, bool slipping = false);
   // The observations of one scan, from a sensor at base_from_sensor on the chair.
   const LocalizationHealth& Update(const std::vector<PoleMeasurement>& observations, const Rigid2d& base_from_sensor);
 
@@ -100,10 +130,20 @@ class PoleParticleFilter {
   struct Particle {
     Rigid2d pose;
     double log_weight = 0.0;
+    double slip_ratio = 0.0;      // this particle's share of the encoder distance lost to the current slip
     std::shared_ptr<const Overrides> overrides;
   };
   LandmarkState StateOf(const Particle& p, int index) const;
+  // An EKF update of a landmark by observation z (FastSLAM).
+  static LandmarkState Refined(const LandmarkState& s, const PoleMeasurement& z, const PredictedPole& prediction,
+                               const PoleLikelihood& like);
+  // The most likely landmark among `candidates` for observation z from `particle`'s sensor pose,
+  // if one passes the gate (-1: none), with its likelihood and prediction.
+  int Associate(const Particle& particle, const Rigid2d& sensor, const PoleMeasurement& z, const std::vector<int>& candidates,
+                PoleLikelihood* like, PredictedPole* prediction) const;
   void Resample();
+  // Redraws the least likely particles at the poses that explain the near misses exactly.
+  void Reanchor(const std::vector<std::pair<const PoleMeasurement*, int>>& near_misses, const Rigid2d& base_from_sensor);
 
   const LandmarkGrid& map_;
   PoleParticleFilterConfig config_;
@@ -112,10 +152,13 @@ class PoleParticleFilter {
   Eigen::Matrix3d q_;
   std::vector<Particle> particles_;
   LocalizationHealth health_;
+  bool slipping_ = false;  // the last prediction was during a wheel slip
   struct WindowEntry {
     int observations = 0, associated = 0;  // by the most likely particle
+    int expected = 0, seen = 0;            // map landmarks in its view, and those it associated
     double nis_sum = 0.0;                  // of its associations
   };
+  int miss_streak_ = 0;  // updates in a row with near misses and no association
   std::deque<WindowEntry> window_;  // the last health_window updates
   std::vector<int> nearby_;                            // scratch
 };

@@ -35,8 +35,10 @@ struct DriveResult {
 // Drives 40 s along the sidewalk at 1 m/s with a gentle weave; odometry with 2 cm/s and 0.01 rad/s
 // noise; every 0.1 s the poles within 8 m and 135 deg of straight ahead, with 3 cm, 0.01 rad and
 // 1 cm noise, seen from the true pose in the true world. The filter starts `start_error` off.
+// At step jump_step the chair is moved by `jump` (in its own frame) without the odometry knowing:
+// a wheel slip the encoders and the gyro both miss.
 DriveResult Drive(const std::vector<MapLandmark>& truth, const LandmarkGrid& map, const Rigid2d& start_error, uint64_t seed,
-                  const PoleParticleFilterConfig& config = {}) {
+                  const PoleParticleFilterConfig& config = {}, int jump_step = -1, const Rigid2d& jump = Rigid2d()) {
   RandomStream world(seed, "world");
   PoleParticleFilter filter(map, config, RandomStream(seed, "filter"));
   Rigid2d pose(0.0, 0.0, 0.0);
@@ -46,6 +48,7 @@ DriveResult Drive(const std::vector<MapLandmark>& truth, const LandmarkGrid& map
   for (int k = 0; k < 400; ++k) {
     const double v = 1.0, w = 0.05 * std::sin(k * dt / 4.0);
     pose = DriveArc(pose, v, w, dt);
+    if (k == jump_step) pose = pose * jump;
     filter.Predict(v + world.Normal(0, 0.02), w + world.Normal(0, 0.01), dt);
     std::vector<PoleMeasurement> seen;
     for (const MapLandmark& l : truth) {
@@ -85,6 +88,20 @@ TEST(PoleParticleFilter, TheLostFlagRisesOnAWrongMapAndStaysDownOnTheRightOne) {
   EXPECT_GT(lost_after_5s, 300) << "of 350 updates";
   const DriveResult good = Drive(truth, LandmarkGrid(truth), Rigid2d(), 63);
   for (size_t k = 0; k < good.lost.size(); ++k) ASSERT_FALSE(good.lost[k]) << "at " << k * 0.1 << " s";
+}
+
+TEST(PoleParticleFilter, ReanchorsAfterAnUnnoticedOneMetreSlip) {
+  const std::vector<MapLandmark> truth = Sidewalk();
+  const LandmarkGrid map(truth);
+  // 1.2 m forward at 15 s: far outside the association gate of every particle.
+  const DriveResult run = Drive(truth, map, Rigid2d(), 64, {}, 150, Rigid2d(1.2, 0.0, 0.0));
+  ASSERT_GT(run.position_error_m[152], 0.8);
+  // Within 5 s the filter is back within 10 cm, and stays there.
+  for (size_t k = 200; k < run.position_error_m.size(); ++k) ASSERT_LT(run.position_error_m[k], 0.10) << "at " << k * 0.1 << " s";
+  PoleParticleFilterConfig no_recovery;
+  no_recovery.recovery_fraction = 0.0;
+  const DriveResult stuck = Drive(truth, map, Rigid2d(), 64, no_recovery, 150, Rigid2d(1.2, 0.0, 0.0));
+  EXPECT_GT(stuck.position_error_m.back(), 0.8) << "without re-anchoring the filter should stay off";
 }
 
 // With the particles' own landmark updates (FastSLAM's map step) the filter stays on the map, but

@@ -5,6 +5,11 @@
 //   omega' = omega + N(0, a3 v^2 + a4 omega^2)
 // and the pose moves along the exact arc of (v', omega') for dt. The paper's a1..a4 (0.05, 0.01,
 // 0.001, 0.1) exaggerate the true noise on purpose: a diverse particle set localizes better.
+// Wheel slip is not that kind of noise: while a wheel spins (on a curb lip, at a sharp turn) the
+// encoders over-count the distance, and while one bounces over a curb edge they under-count, for
+// a second or two: an error correlated over many steps, which independent per-step noise
+// averages away. During a slip (WheelGyroOdometry's OdometryStep::slipping) each particle drives at v (1 - rho) with its own slip ratio rho, drawn uniformly from
+// [-max_slip_ratio, max_slip_ratio] when the slip begins and held until it ends.
 #pragma once
 
 #include <Eigen/Core>
@@ -20,6 +25,7 @@ struct VelocityMotionModelConfig {
   double a2 = 0.01;   // translational noise from rotation (per (rad/s)^2)
   double a3 = 0.001;  // rotational noise from translation
   double a4 = 0.1;    // rotational noise from rotation
+  double max_slip_ratio = 0.8;
 
   template <class A>
   void Visit(A& a) {
@@ -27,6 +33,7 @@ struct VelocityMotionModelConfig {
     a("a2", a2, {0.0, 100.0});
     a("a3", a3, {0.0, 100.0});
     a("a4", a4, {0.0, 100.0});
+    a("max_slip_ratio", max_slip_ratio, {0.0, 1.0});
   }
 };
 

@@ -42,19 +42,24 @@ std::optional<OdometryStep> WheelGyroOdometry::AddTicks(const msgs::WheelTicks& 
     }
     bias_ = standing_sum_ / standing_count_;
   }
-  const double encoder_rate = dt > 0 ? (dr - dl) / config_.track_width_m / dt : 0.0;
-  if (moving && n > 0 && dt > 0 && config_.moving_bias_time_constant_s > 0 &&
-      std::abs(encoder_rate) < config_.straight_max_turn_radps) {
-    bias_ += std::min(1.0, dt / config_.moving_bias_time_constant_s) * (sum / n - encoder_rate - bias_);
+  // Gyrodometry: the encoders' turn rate (with the track learnt from the gyro), the gyro's while
+  // the two disagree.
+  const double raw_encoder_rate = dt > 0 ? (dr - dl) / config_.track_width_m / dt : 0.0;
+  const double encoder_rate = raw_encoder_rate / track_scale_;
+  const bool gyro = config_.use_gyro && n > 0;
+  const double gyro_rate = gyro ? sum / n - bias_ : 0.0;
+  const bool slipping = gyro && moving && std::abs(encoder_rate - gyro_rate) > config_.slip_threshold_radps;
+  if (moving && gyro && dt > 0 && !slipping) {
+    if (config_.moving_bias_time_constant_s > 0 && std::abs(encoder_rate) < config_.straight_max_turn_radps)
+      bias_ += std::min(1.0, dt / config_.moving_bias_time_constant_s) * (sum / n - encoder_rate - bias_);
+    if (config_.track_time_constant_s > 0 && std::abs(gyro_rate) > config_.track_min_turn_radps)
+      track_scale_ += std::min(1.0, dt / config_.track_time_constant_s) * (raw_encoder_rate / gyro_rate - track_scale_);
   }
   if (dt > 0) {
     step.v_mps = (dl + dr) / 2.0 / dt;
-    if (config_.use_gyro && n > 0) {
-      step.omega_radps = moving ? sum / n - bias_ : 0.0;
-      step.gyro = true;
-    } else {
-      step.omega_radps = encoder_rate;
-    }
+    step.slipping = slipping;
+    step.gyro = slipping;
+    step.omega_radps = slipping ? gyro_rate : encoder_rate;
     pose_ = DriveArc(pose_, step.v_mps, step.omega_radps, dt);
   }
   last_ = ticks;

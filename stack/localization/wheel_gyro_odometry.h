@@ -1,9 +1,14 @@
 // The chair's odometry (paper section 5.1): distance from the drive-wheel encoders, heading
-// change from the gyro ("gyro corrections"), whose bias is re-estimated whenever the encoders say
-// the chair stands still, and slowly, while it drives straight, from the gyro's difference to
-// the encoders' turn rate (their turn errors come from turning: track width, scrub). Without gyro readings over a step, the encoders' own turn is used.
-// Output per encoder reading: the step's (v, omega) for the particle filter's motion model, and
-// the integrated odometric pose.
+// change by gyrodometry (Borenstein and Feng 1996): the encoders' turn rate, which is exact while
+// both wheels roll, except while it disagrees with the gyro's by more than slip_threshold_radps
+// (a wheel slipping on a curb lip, spinning at a sharp turn, bouncing over a curb edge), when the
+// gyro's rate is used. The gyro's bias is re-estimated whenever the encoders say the chair stands
+// still, and slowly, while it drives straight without slip, from the gyro's difference to the
+// encoders' turn rate; and the track the encoders' turn rate assumes is learnt from the gyro
+// while turning (worn tyres, caster scrub: the effective track is not the drawing's). Without
+// gyro readings over a step, the encoders' own turn is used.
+// Output per encoder reading: the step's (v, omega) for the particle filter's motion model,
+// whether a wheel slipped (its distance is then suspect, too), and the integrated odometric pose.
 #pragma once
 
 #include <deque>
@@ -20,6 +25,8 @@ struct WheelGyroOdometryConfig {
   double wheel_radius_m = 0.17;   // robot/wheelchair.yaml
   double track_width_m = 0.56;
   bool use_gyro = true;
+  // Encoder and gyro turn rates further apart than this: a wheel slips (noise: under 0.01).
+  double slip_threshold_radps = 0.05;
   double stationary_s = 0.5;   // no tick for this long: standing still, the gyro reads its bias
   // The bias is the mean of the gyro's readings while standing, over at most this many of them
   // (older ones are forgotten in proportion, so a drifting bias is followed).
@@ -28,23 +35,31 @@ struct WheelGyroOdometryConfig {
   // (gyro - encoder rate) with this time constant; 0: off.
   double moving_bias_time_constant_s = 30.0;
   double straight_max_turn_radps = 0.05;
+  // While turning faster than track_min_turn_radps without slip, the effective track follows
+  // the encoder / gyro turn-rate ratio with this time constant (of turning time); 0: off.
+  double track_time_constant_s = 5.0;
+  double track_min_turn_radps = 0.05;
 
   template <class A>
   void Visit(A& a) {
     a("wheel_radius_m", wheel_radius_m, {0.01, 5.0});
     a("track_width_m", track_width_m, {0.05, 10.0});
     a("use_gyro", use_gyro);
+    a("slip_threshold_radps", slip_threshold_radps, {0.0, 100.0});
     a("stationary_s", stationary_s, {0.0, 100.0});
     a("bias_memory_samples", bias_memory_samples, {1, 100000000});
     a("moving_bias_time_constant_s", moving_bias_time_constant_s, {0.0, 1e6});
     a("straight_max_turn_radps", straight_max_turn_radps, {0.0, 10.0});
+    a("track_time_constant_s", track_time_constant_s, {0.0, 1e6});
+    a("track_min_turn_radps", track_min_turn_radps, {0.0, 10.0});
   }
 };
 
 struct OdometryStep {
   Time from, to;
   double v_mps = 0.0, omega_radps = 0.0;
-  bool gyro = false;  // omega from the gyro
+  bool gyro = false;      // omega from the gyro (a slip), not the encoders
+  bool slipping = false;  // a wheel slipped: the distance, too, is suspect
 };
 
 class WheelGyroOdometry {
@@ -58,6 +73,7 @@ class WheelGyroOdometry {
 
   const Rigid2d& pose() const { return pose_; }  // odom_from_base
   double gyro_bias_radps() const { return bias_; }
+  double track_scale() const { return track_scale_; }  // effective / configured track width
 
  private:
   WheelGyroOdometryConfig config_;
@@ -65,6 +81,7 @@ class WheelGyroOdometry {
   std::optional<msgs::WheelTicks> last_;
   Time last_motion_;
   double bias_ = 0.0;
+  double track_scale_ = 1.0;
   double standing_sum_ = 0.0, standing_count_ = 0.0;  // gyro readings while standing
   Rigid2d pose_;
 };

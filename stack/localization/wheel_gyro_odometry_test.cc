@@ -62,5 +62,41 @@ TEST(WheelGyroOdometry, TheGyroHoldsTheHeadingTheEncodersLose) {
   EXPECT_LT(fused.position_error_m, 0.25 * encoders.position_error_m);
 }
 
+// Driving straight at 1 m/s, the left wheel spins 0.5 s on a curb lip (its encoder runs 60 %
+// fast): the step is flagged, the turn comes from the gyro, and the heading holds.
+TEST(WheelGyroOdometry, AWheelSpinningIsFlaggedAndTheGyroHoldsTheHeading) {
+  WheelGyroOdometry odometry;
+  const double r = 0.17, cpr = 16384;
+  double left = 0, right = 0;
+  int slipping = 0;
+  for (int k = 0; k <= 1000; ++k) {  // 100 Hz gyro, 50 Hz encoders, 10 s
+    const double t = k * 0.01;
+    const bool spin = t >= 5.0 && t < 5.5;
+    const double v = t < 1.0 ? 0.0 : 1.0;
+    left += v * (spin ? 1.6 : 1.0) * 0.01 / r;
+    right += v * 0.01 / r;
+    msgs::Imu imu;
+    imu.stamp = Time::FromSeconds(t);
+    odometry.AddImu(imu);  // the chair does not turn
+    if (k % 2 == 0) {
+      msgs::WheelTicks ticks;
+      ticks.stamp = Time::FromSeconds(t);
+      ticks.left_ticks = static_cast<int64_t>(std::floor(left / (2 * M_PI) * cpr));
+      ticks.right_ticks = static_cast<int64_t>(std::floor(right / (2 * M_PI) * cpr));
+      ticks.ticks_per_revolution = static_cast<int32_t>(cpr);
+      const std::optional<OdometryStep> step = odometry.AddTicks(ticks);
+      if (step && step->slipping) {
+        ++slipping;
+        EXPECT_TRUE(step->gyro);
+        EXPECT_GE(t, 5.0);
+        EXPECT_LE(t, 5.52);
+      }
+    }
+  }
+  EXPECT_GE(slipping, 24);  // the 25 steps of the spin (the first may straddle it)
+  // The encoders alone would have turned 0.3 m / 0.56 m = 0.54 rad.
+  EXPECT_LT(std::abs(odometry.pose().rotation()), 0.01);
+}
+
 }  // namespace
 }  // namespace sws::localization
