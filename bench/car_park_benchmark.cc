@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "stack/common/statistics.h"
 #include "stack/common/angle.h"
 #include "stack/common/error.h"
 #include "stack/common/rigid_transform.h"
@@ -189,13 +190,6 @@ std::vector<Rigid2d> OdometryLaserPoses(const CarParkData& d) {
     poses.push_back(at_scan * axle_from_laser);
   }
   return poses;
-}
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
 struct Score {

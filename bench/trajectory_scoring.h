@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "stack/common/rigid_transform.h"
+#include "stack/common/statistics.h"
 
 namespace sws::bench {
 
@@ -15,13 +16,6 @@ inline double Rms(const std::vector<double>& v) {
   double s = 0;
   for (double x : v) s += x * x;
   return v.empty() ? NAN : std::sqrt(s / static_cast<double>(v.size()));
-}
-
-inline double Median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 inline double Percentile(std::vector<double> v, double q) {

@@ -35,7 +35,7 @@ namespace {
 
 using sws::bench::FitRigid;
 using sws::bench::FitRigidRobust;
-using sws::bench::Median;
+using sws::Median;
 using sws::bench::Percentile;
 using sws::bench::Rms;
 

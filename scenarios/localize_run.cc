@@ -11,6 +11,7 @@
 #include "stack/common/angle.h"
 #include "stack/common/error.h"
 #include "stack/common/random.h"
+#include "stack/common/statistics.h"
 #include "stack/io/swslog_reader.h"
 #include "stack/mapping/map_files.h"
 #include "stack/msgs/pose.h"
@@ -22,15 +23,6 @@ namespace sws::scenarios {
 namespace {
 
 using nlohmann::ordered_json;
-
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double at = q * static_cast<double>(v.size() - 1);
-  const size_t i = static_cast<size_t>(std::floor(at));
-  const size_t j = std::min(v.size() - 1, i + 1);
-  return v[i] + (at - static_cast<double>(i)) * (v[j] - v[i]);
-}
 
 // A 2D pose track, interpolated (clamped at its ends).
 class Track {
@@ -108,6 +100,34 @@ std::vector<Eigen::Vector2d> TruePoles(const io::LogReader& log) {
 
 }  // namespace
 
+// TUM trajectory format (timestamp x y z qx qy qz qw), readable by evo.
+std::string TrajectoryTum(const std::vector<LocalizedPose>& trajectory) {
+  std::string out = "# timestamp_s x_m y_m z_m qx qy qz qw (map_from_base, sws localize)\n";
+  for (const LocalizedPose& p : trajectory) {
+    const double h = p.map_from_base.rotation() / 2;
+    out += fmt::format("{:.6f} {:.4f} {:.4f} 0 0 0 {:.6f} {:.6f}\n", p.stamp.seconds(), p.map_from_base.translation().x(),
+                       p.map_from_base.translation().y(), std::sin(h), std::cos(h));
+  }
+  return out;
+}
+
+// One row per filter update: the pose, its spread and the localization health
+// (docs/localization.md), for a spreadsheet, sqlite3 or pandas.
+std::string HealthCsv(const std::vector<LocalizedPose>& trajectory) {
+  std::string out =
+      "t_s,x_m,y_m,yaw_rad,sigma_x_m,sigma_y_m,sigma_yaw_rad,observations,associated,expected,associated_fraction,"
+      "seen_fraction,mean_nis,spread_m,effective_particles,recoveries,lost\n";
+  for (const LocalizedPose& p : trajectory) {
+    const localization::LocalizationHealth& h = p.health;
+    out += fmt::format("{:.3f},{:.4f},{:.4f},{:.5f},{:.4f},{:.4f},{:.5f},{},{},{},{:.3f},{:.3f},{:.3f},{:.4f},{:.1f},{},{}\n", p.stamp.seconds(),
+                       p.map_from_base.translation().x(), p.map_from_base.translation().y(), p.map_from_base.rotation(),
+                       std::sqrt(p.covariance(0, 0)), std::sqrt(p.covariance(1, 1)), std::sqrt(p.covariance(2, 2)),
+                       h.observations, h.associated, h.expected, h.associated_fraction, h.seen_fraction, h.mean_nis, h.spread_m,
+                       h.effective_particles, h.recoveries, h.lost ? 1 : 0);
+  }
+  return out;
+}
+
 LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(double, double)>& progress) {
   if (!(o.landmark_fraction >= 0.0 && o.landmark_fraction <= 1.0))
     throw InputError(fmt::format("--landmark-fraction: {} is not within [0, 1]", o.landmark_fraction));
@@ -119,8 +139,8 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
   }
 
   // The map, checked against the log's world, thinned to the landmark fraction.
-  const std::filesystem::path map_file = o.map_dir / "landmarks.geojson";
-  const mapping::LandmarkMapFile map = mapping::ReadLandmarkMapGeoJson(map_file);
+  const std::filesystem::path map_file = o.map ? o.map_dir : o.map_dir / "landmarks.geojson";
+  const mapping::LandmarkMapFile map = o.map ? *o.map : mapping::ReadLandmarkMapGeoJson(map_file);
   const GeoOrigin origin = LogOrigin(log);
   if (std::abs(map.origin.latitude_deg - origin.latitude_deg) > 1e-7 ||
       std::abs(map.origin.longitude_deg - origin.longitude_deg) > 1e-7)
@@ -212,10 +232,12 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
   std::vector<Rigid2d> true_pose;
   for (const LocalizedPose& p : r.trajectory) true_pose.push_back(truth.At(p.stamp));
   std::vector<double> errors, heading;
-  int lost_events = 0, failures = 0;
-  bool was_lost = false;
+  // A failure: the error above failure_error_m for failure_s (the ground truth decides). The lost
+  // flag is scored against it: failures it flagged, and time it was up on an accurate pose.
+  int lost_events = 0, failures = 0, failures_flagged = 0;
+  double lost_s = 0.0, lost_accurate_s = 0.0;
+  bool was_lost = false, was_bad = false, in_failure = false, flagged = false, counted = false;
   Time bad_since;
-  bool was_bad = false, in_failure = false;
   for (size_t k = 0; k < r.trajectory.size(); ++k) {
     const LocalizedPose& p = r.trajectory[k];
     const Rigid2d& t = true_pose[k];
@@ -224,13 +246,17 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
     heading.push_back(WrapAngle(p.map_from_base.rotation() - t.rotation()));
     lost_events += p.health.lost && !was_lost;
     was_lost = p.health.lost;
-    const bool bad = e > o.config.failure_error_m || p.health.lost;
-    if (bad && !was_bad) bad_since = p.stamp;
+    const double dt = k > 0 ? (p.stamp - r.trajectory[k - 1].stamp).seconds() : 0.0;
+    const bool bad = e > o.config.failure_error_m;
+    if (p.health.lost) lost_s += dt, lost_accurate_s += bad ? 0.0 : dt;
+    if (bad && !was_bad) bad_since = p.stamp, flagged = false, counted = false;
+    flagged = flagged || (bad && p.health.lost);
     if (!bad) in_failure = false;
     if (bad && !in_failure && (p.stamp - bad_since).seconds() >= o.config.failure_s) {
       ++failures;
       in_failure = true;
     }
+    if (in_failure && flagged && !counted) ++failures_flagged, counted = true;
     was_bad = bad;
   }
   // The 1D error at reference landmarks (paper section 6.2, Fig. 16): beside a pole the chair
@@ -274,6 +300,7 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
   std::vector<double> one_d;
   const size_t wanted = std::min(passings.size(), static_cast<size_t>(o.config.reference_landmarks));
   for (size_t i = 0; i < wanted; ++i) one_d.push_back(passings[i * passings.size() / wanted].error);
+  r.one_d_errors_m = one_d;
 
   double sq = 0, hsq = 0;
   for (double e : errors) sq += e * e;
@@ -281,8 +308,8 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
   double ms_sum = 0;
   for (double m : update_ms) ms_sum += m;
   r.metrics = {{"rmse_m", std::sqrt(sq / errors.size())},
-               {"median_1d_error_m", Quantile(one_d, 0.5)},
-               {"p95_1d_error_m", Quantile(one_d, 0.95)},
+               {"median_1d_error_m", one_d.empty() ? 0.0 : Quantile(one_d, 0.5)},
+               {"p95_1d_error_m", one_d.empty() ? 0.0 : Quantile(one_d, 0.95)},
                {"max_1d_error_m", one_d.empty() ? 0.0 : *std::max_element(one_d.begin(), one_d.end())},
                {"reference_landmarks", one_d.size()},
                {"median_error_m", Quantile(errors, 0.5)},
@@ -292,9 +319,13 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
                {"lost_events", lost_events},
                {"recoveries", r.trajectory.back().health.recoveries},
                {"localization_failures", failures},
+               {"failures_flagged_lost", failures_flagged},
+               {"lost_s", lost_s},
+               {"lost_while_accurate_s", lost_accurate_s},
                {"update_ms_mean", ms_sum / update_ms.size()},
                {"update_ms_p99", Quantile(update_ms, 0.99)},
                {"updates", update_ms.size()},
+               {"duration_s", (r.trajectory.back().stamp - r.trajectory.front().stamp).seconds()},
                {"sweeps", r.sweeps},
                {"map_landmarks", r.map_landmarks},
                {"used_landmarks", r.used_landmarks},

@@ -7,10 +7,12 @@
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "stack/localization/pole_particle_filter.h"
+#include "stack/mapping/map_files.h"
 #include "stack/localization/wheel_gyro_odometry.h"
 #include "stack/perception/sweep_aggregation.h"
 #include "stack/perception/sweep_pole_segmentation.h"
@@ -26,8 +28,8 @@ struct LocalizeConfig {
   // The start: the log's first ground-truth pose, with this spread of the initial particles.
   double initial_sigma_m = 0.3;
   double initial_sigma_rad = 0.05;
-  // A localization failure: the position error above failure_error_m for failure_s, or the lost
-  // flag up for failure_s (docs/localization.md).
+  // A localization failure: the position error above failure_error_m for failure_s
+  // (docs/localization.md); the lost flag is scored against the failures.
   double failure_error_m = 0.5;
   double failure_s = 3.0;
   int reference_landmarks = 30;  // for the 1D error (paper section 6.2)
@@ -50,6 +52,7 @@ struct LocalizeConfig {
 struct LocalizeOptions {
   std::filesystem::path log_file;
   std::filesystem::path map_dir;  // landmarks.geojson inside (a map from `sws map build` or a world)
+  std::optional<mapping::LandmarkMapFile> map;  // instead of map_dir's (a scenario's edited map)
   double landmark_fraction = 1.0;  // keep this share of the map's landmarks (seeded)
   uint64_t seed = 1;
   LocalizeConfig config;
@@ -65,11 +68,17 @@ struct LocalizedPose {
 struct LocalizeResult {
   std::vector<LocalizedPose> trajectory;  // one per filter update
   nlohmann::ordered_json metrics;          // the metrics.json keys (docs/localization.md)
+  std::vector<double> one_d_errors_m;      // at each reference landmark, in the order passed
   int map_landmarks = 0, used_landmarks = 0, sweeps = 0;
 };
 
 // Throws InputError for a bad log, map or option (a map of another world, a fraction outside
 // [0, 1], a log without the chair's streams).
 LocalizeResult LocalizeRun(const LocalizeOptions& options, const std::function<void(double, double)>& progress = {});
+
+// The trajectory in the TUM format (timestamp x y z qx qy qz qw), readable by evo.
+std::string TrajectoryTum(const std::vector<LocalizedPose>& trajectory);
+// One row per update: the pose, its spread and the localization health (docs/localization.md).
+std::string HealthCsv(const std::vector<LocalizedPose>& trajectory);
 
 }  // namespace sws::scenarios

@@ -24,7 +24,18 @@ RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, 
   const auto t0 = std::chrono::steady_clock::now();
   const worlds::World world = worlds::LoadAndGenerateWorld(o.world_file);
   const worlds::WorldSpec& spec = world.spec;
-  const robot::RobotSpec robot = robot::LoadRobotSpec(robot::RobotSpecPath(o.robot));
+  robot::RobotSpec robot = robot::LoadRobotSpec(robot::RobotSpecPath(o.robot));
+  for (const std::string& off : o.sensors_off) {
+    const size_t before = robot.lidars.size() + robot.tof_cameras.size();
+    std::erase_if(robot.lidars, [&](const robot::LidarSpec& l) { return l.name == off; });
+    std::erase_if(robot.tof_cameras, [&](const robot::TofCameraSpec& c) { return c.name == off; });
+    if (robot.lidars.size() + robot.tof_cameras.size() == before) {
+      std::string names;
+      for (const robot::LidarSpec& l : robot.lidars) names += " " + l.name;
+      for (const robot::TofCameraSpec& c : robot.tof_cameras) names += " " + c.name;
+      throw InputError(fmt::format("sensors off: robot '{}' has no lidar or ToF camera '{}'; it has:{}", robot.name, off, names));
+    }
+  }
   if (o.laps < 1) throw InputError(fmt::format("--laps: {} is not a positive number of laps", o.laps));
 
   sim::DrivePath path;

@@ -6,6 +6,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "sim/driving/route_driver.h"
 #include "sim/simulation/simulation.h"
@@ -17,6 +18,7 @@ struct RecordOptions {
   std::string robot = "wheelchair";  // name or robot YAML path
   std::string route = "loop";        // "loop" or "A:B" (destination numbers or names)
   int laps = 1;
+  std::vector<std::string> sensors_off;  // lidars or ToF cameras of the robot not to simulate (by name)
   bool reverse = false;
   uint64_t seed = 1;
   std::filesystem::path out;

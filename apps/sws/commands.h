@@ -15,5 +15,6 @@ void AddBenchCommand(CLI::App& app);
 void AddMapCommand(CLI::App& app);
 void AddImportCommand(CLI::App& app);
 void AddLocalizeCommand(CLI::App& app);
+void AddRunCommand(CLI::App& app);
 
 }  // namespace sws::app

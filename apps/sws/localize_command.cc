@@ -22,34 +22,6 @@ struct LocalizeCommandOptions {
   std::string out_dir;
 };
 
-// TUM trajectory format (timestamp x y z qx qy qz qw), readable by evo.
-std::string Tum(const std::vector<scenarios::LocalizedPose>& trajectory) {
-  std::string out = "# timestamp_s x_m y_m z_m qx qy qz qw (map_from_base, sws localize)\n";
-  for (const scenarios::LocalizedPose& p : trajectory) {
-    const double h = p.map_from_base.rotation() / 2;
-    out += fmt::format("{:.6f} {:.4f} {:.4f} 0 0 0 {:.6f} {:.6f}\n", p.stamp.seconds(), p.map_from_base.translation().x(),
-                       p.map_from_base.translation().y(), std::sin(h), std::cos(h));
-  }
-  return out;
-}
-
-// One row per filter update: the pose, its spread and the localization health
-// (docs/localization.md), for a spreadsheet, sqlite3 or pandas.
-std::string HealthCsv(const std::vector<scenarios::LocalizedPose>& trajectory) {
-  std::string out =
-      "t_s,x_m,y_m,yaw_rad,sigma_x_m,sigma_y_m,sigma_yaw_rad,observations,associated,expected,associated_fraction,"
-      "seen_fraction,mean_nis,spread_m,effective_particles,recoveries,lost\n";
-  for (const scenarios::LocalizedPose& p : trajectory) {
-    const localization::LocalizationHealth& h = p.health;
-    out += fmt::format("{:.3f},{:.4f},{:.4f},{:.5f},{:.4f},{:.4f},{:.5f},{},{},{},{:.3f},{:.3f},{:.3f},{:.4f},{:.1f},{},{}\n", p.stamp.seconds(),
-                       p.map_from_base.translation().x(), p.map_from_base.translation().y(), p.map_from_base.rotation(),
-                       std::sqrt(p.covariance(0, 0)), std::sqrt(p.covariance(1, 1)), std::sqrt(p.covariance(2, 2)),
-                       h.observations, h.associated, h.expected, h.associated_fraction, h.seen_fraction, h.mean_nis, h.spread_m,
-                       h.effective_particles, h.recoveries, h.lost ? 1 : 0);
-  }
-  return out;
-}
-
 void Run(LocalizeCommandOptions& o) {
   if (!o.config_file.empty()) o.run.config = LoadConfigFile<scenarios::LocalizeConfig>(o.config_file);
   io::OutputDirectory out(o.out_dir);  // nothing appears in DIR unless every file is written
@@ -62,8 +34,8 @@ void Run(LocalizeCommandOptions& o) {
   metrics["log"] = o.run.log_file.string();
   metrics["map"] = o.run.map_dir.string();
   metrics["config"] = JsonArchive::ToJson(o.run.config);
-  out.Add("trajectory.tum", Tum(r.trajectory));
-  out.Add("health.csv", HealthCsv(r.trajectory));
+  out.Add("trajectory.tum", scenarios::TrajectoryTum(r.trajectory));
+  out.Add("health.csv", scenarios::HealthCsv(r.trajectory));
   out.Add("metrics.json", metrics.dump(2) + "\n");
   out.Commit();
   const auto& m = r.metrics;

@@ -18,6 +18,8 @@ void AddSimCommand(CLI::App& app) {
   rec->add_option("--route", o->route, "loop, or A:B between destination numbers or names")->capture_default_str();
   rec->add_option("--laps", o->laps, "Laps of the loop")->check(CLI::Range(1, 1000))->capture_default_str();
   rec->add_flag("--reverse", o->reverse, "Drive the loop clockwise (or the route backwards)");
+  rec->add_option("--without", o->sensors_off, "Lidars or ToF cameras not to simulate, by name (e.g. tof_left,tof_right)")
+      ->delimiter(',');
   rec->add_option("--seed", o->seed, "Seed of sensor noise and the driver")->required();
   rec->add_option("--out", o->out, "Output log (.swslog); written only when complete")->required();
   rec->callback([o] {

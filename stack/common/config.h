@@ -76,6 +76,9 @@ class ConfigReader {
   void operator()(std::string_view key, std::string& value, const OneOf& one_of) {
     if (auto node = Take(key)) Read(*node, Join(key), value, Range{}, &one_of);
   }
+  void operator()(std::string_view key, std::vector<std::string>& value, const OneOf& one_of) {
+    if (auto node = Take(key)) Read(*node, Join(key), value, Range{}, &one_of);
+  }
 
   // Required fields: an absent key is an error naming the mapping that lacks it.
   template <class T>
@@ -170,6 +173,9 @@ class JsonArchive {
   }
   void operator()(std::string_view key, const std::string& value, const OneOf&) {
     json_[std::string(key)] = value;
+  }
+  void operator()(std::string_view key, const std::vector<std::string>& value, const OneOf&) {
+    json_[std::string(key)] = ToJson(value);
   }
   template <class T>
   void Required(std::string_view key, const T& value, const Range& = Range{}) {

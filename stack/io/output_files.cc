@@ -65,13 +65,16 @@ void OutputDirectory::Add(const std::string& name, std::string_view contents) {
 fs::path OutputDirectory::StagePath(const std::string& name) {
   SWS_CHECK(!committed_, "OutputDirectory already committed");
   names_.push_back(name);
-  return staging_ / name;
+  const fs::path path = staging_ / name;
+  fs::create_directories(path.parent_path());  // a name may have folders: "runs/a/metrics.json"
+  return path;
 }
 
 void OutputDirectory::Commit() {
   SWS_CHECK(!committed_, "OutputDirectory committed twice");
   for (const std::string& name : names_) {
     std::error_code ec;
+    fs::create_directories((dir_ / name).parent_path(), ec);
     fs::rename(staging_ / name, dir_ / name, ec);
     if (ec) throw InputError(fmt::format("{}: cannot move into place ({})", (dir_ / name).string(), ec.message()));
   }

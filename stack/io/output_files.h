@@ -25,6 +25,7 @@ class OutputDirectory {
   OutputDirectory(const OutputDirectory&) = delete;
   OutputDirectory& operator=(const OutputDirectory&) = delete;
 
+  // `name` may include folders ("runs/a/metrics.json"); they are created.
   void Add(const std::string& name, std::string_view contents);
   // Path in the staging folder for a file another library writes itself (an image, a log);
   // it is moved into place with the rest on Commit().

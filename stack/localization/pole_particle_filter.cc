@@ -140,13 +140,12 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
     if (j >= 0) seen_landmarks.push_back(j);
     else unexplained.push_back(z);
   }
-  int expected = 0, seen = 0;
+  WindowEntry entry{health_.observations, health_.associated, {}, seen_landmarks, nis[top]};
   for (int j : nearby_) {
     const PredictedPole p = PredictPole(sensor, StateOf(best, j).mean);
-    if (p.z(0) > config_.expected_range_m || std::abs(p.z(1)) > config_.field_of_view_rad / 2) continue;
-    ++expected;
-    seen += std::find(seen_landmarks.begin(), seen_landmarks.end(), j) != seen_landmarks.end();
+    if (p.z(0) <= config_.expected_range_m && std::abs(p.z(1)) <= config_.field_of_view_rad / 2) entry.expected.push_back(j);
   }
+  const int expected = static_cast<int>(entry.expected.size());
   health_.expected = expected;
   std::vector<std::pair<const PoleMeasurement*, int>> near_misses;
   std::vector<int> near;
@@ -164,18 +163,29 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   if (health_.associated > 0) miss_streak_ = 0;
   else if (expected > 0 && !near_misses.empty()) ++miss_streak_;
 
-  window_.push_back({health_.observations, health_.associated, expected, seen, nis[top]});
+  window_.push_back(std::move(entry));
   while (static_cast<int>(window_.size()) > config_.health_window) window_.pop_front();
-  int observed = 0, matched = 0, expected_sum = 0, seen_sum = 0;
+  int observed = 0, matched = 0;
   double nis_sum = 0.0;
-  for (const WindowEntry& e : window_)
-    observed += e.observations, matched += e.associated, expected_sum += e.expected, seen_sum += e.seen, nis_sum += e.nis_sum;
+  std::vector<int> expected_ids, seen_ids;  // distinct landmarks over the window
+  for (const WindowEntry& e : window_) {
+    observed += e.observations, matched += e.associated, nis_sum += e.nis_sum;
+    expected_ids.insert(expected_ids.end(), e.expected.begin(), e.expected.end());
+    seen_ids.insert(seen_ids.end(), e.seen.begin(), e.seen.end());
+  }
+  for (std::vector<int>* ids : {&expected_ids, &seen_ids}) {
+    std::sort(ids->begin(), ids->end());
+    ids->erase(std::unique(ids->begin(), ids->end()), ids->end());
+  }
+  const int expected_sum = static_cast<int>(expected_ids.size());
+  int seen_sum = 0;
+  for (int j : expected_ids) seen_sum += std::binary_search(seen_ids.begin(), seen_ids.end(), j);
   health_.associated_fraction = observed > 0 ? static_cast<double>(matched) / observed : 0.0;
   health_.seen_fraction = expected_sum > 0 ? static_cast<double>(seen_sum) / expected_sum : 0.0;
   health_.mean_nis = matched > 0 ? nis_sum / matched : 0.0;
   const bool unexplained_observations =
       observed >= config_.lost_min_observations && health_.associated_fraction < config_.lost_min_associated;
-  const bool unseen_map = expected_sum >= config_.lost_min_observations && health_.seen_fraction < config_.lost_min_associated;
+  const bool unseen_map = expected_sum >= config_.lost_min_expected && health_.seen_fraction < config_.lost_min_seen;
   health_.lost = unexplained_observations && unseen_map;
 
   if (miss_streak_ >= config_.recovery_after_updates && unseen_map && !near_misses.empty() && config_.recovery_fraction > 0.0) {

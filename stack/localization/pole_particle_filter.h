@@ -56,12 +56,15 @@ struct PoleParticleFilterConfig {
   double resample_ess_fraction = 0.5;
   // Health over the last health_window updates with observations: lost when at least
   // lost_min_observations were made and fewer than lost_min_associated of them were associated,
-  // and at least lost_min_observations map landmarks were expected in view (within
-  // expected_range_m and the field of view) and fewer than lost_min_associated of them were seen.
+  // and of the distinct map landmarks expected in view over the window (within expected_range_m
+  // and the field of view; at least lost_min_expected of them) fewer than lost_min_seen were
+  // seen at least once.
   // Where the map has nothing in view the chair coasts on odometry; that is not lost.
   int health_window = 20;
   int lost_min_observations = 10;
   double lost_min_associated = 0.3;
+  int lost_min_expected = 1;
+  double lost_min_seen = 0.3;
   double expected_range_m = 8.0;
   double field_of_view_rad = 4.71;  // the nodding Hokuyo's 270 degrees
   // Re-anchoring (see above); recovery_fraction 0 turns it off.
@@ -84,6 +87,8 @@ struct PoleParticleFilterConfig {
     a("health_window", health_window, {1, 100000});
     a("lost_min_observations", lost_min_observations, {1, 100000});
     a("lost_min_associated", lost_min_associated, {0.0, 1.0});
+    a("lost_min_expected", lost_min_expected, {1, 100000});
+    a("lost_min_seen", lost_min_seen, {0.0, 1.0});
     a("expected_range_m", expected_range_m, {0.1, 1000.0});
     a("field_of_view_rad", field_of_view_rad, {0.01, 6.3});
     a("recovery_after_updates", recovery_after_updates, {1, 100000});
@@ -97,7 +102,7 @@ struct LocalizationHealth {
   int associated = 0;              // by the most likely particle
   int expected = 0;                // map landmarks in view of the most likely particle
   double associated_fraction = 0;  // of the observations, over the health window
-  double seen_fraction = 0;        // of the expected landmarks, over the health window
+  double seen_fraction = 0;        // of the distinct landmarks expected over the health window, those seen
   int recoveries = 0;              // re-anchorings so far
   double mean_nis = 0;             // mean (z - z_j)' Q_j^-1 (z - z_j) / 3 of the associations in the window (about 1 when consistent)
   double spread_m = 0;             // sqrt of the trace of the particles' xy covariance
@@ -155,7 +160,7 @@ class PoleParticleFilter {
   bool slipping_ = false;  // the last prediction was during a wheel slip
   struct WindowEntry {
     int observations = 0, associated = 0;  // by the most likely particle
-    int expected = 0, seen = 0;            // map landmarks in its view, and those it associated
+    std::vector<int> expected, seen;       // map landmarks in its view, and those it associated
     double nis_sum = 0.0;                  // of its associations
   };
   int miss_streak_ = 0;  // updates in a row with near misses and no association

@@ -1,0 +1,90 @@
+// `sws run SCENARIO.yaml --out DIR`: a scenario end to end (docs/scenarios.md): the world, the
+// map, the chair's drives and every localization run, summarized per landmark fraction in
+// DIR/metrics.json, DIR/table.md and a box plot of the 1D errors like the paper's Fig. 16.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include "apps/sws/commands.h"
+#include "apps/sws/progress_bar.h"
+#include "scenarios/scenario_run.h"
+#include "sim/render/box_plot.h"
+#include "stack/io/output_files.h"
+
+namespace sws::app {
+
+namespace {
+
+struct RunCommandOptions {
+  std::string scenario_file;
+  std::string out_dir;
+  int jobs = std::max(1u, std::thread::hardware_concurrency());
+};
+
+// The issue's targets for the median 1D error, drawn beside the boxes (the paper's Fig. 16
+// gives no numbers; its text says sub-decimeter at 50 %).
+std::optional<double> TargetMedian1d(double fraction) {
+  if (std::abs(fraction - 1.0) < 1e-9) return 0.05;
+  if (std::abs(fraction - 0.5) < 1e-9) return 0.08;
+  return std::nullopt;
+}
+
+void Run(const RunCommandOptions& o) {
+  const scenarios::LoadedScenario scenario = scenarios::LoadScenario(o.scenario_file);
+  io::OutputDirectory out(o.out_dir);  // nothing appears in DIR unless the whole scenario ran
+  scenarios::ScenarioResult r;
+  {
+    std::unique_ptr<ProgressBar> bar;
+    std::string stage;
+    r = scenarios::RunScenario(scenario, out, o.jobs, [&](const std::string& s, double done, double total) {
+      if (s != stage) {
+        bar.reset();
+        bar = std::make_unique<ProgressBar>(s, s == "localize" ? "runs" : s.starts_with("record") ? "m" : "");
+        stage = s;
+      }
+      bar->Update(done, total);
+    });
+  }
+  const std::string table = scenarios::ScenarioTable(scenario, r);
+  // The y axis spans the boxes and whiskers (as Fig. 16's); outliers beyond it are counted in the label.
+  double top = 0.1;
+  for (const scenarios::FractionSummary& f : r.by_fraction)
+    if (!f.one_d_errors_m.empty()) top = std::max(top, 1.25 * sim::ComputeBoxStats(f.one_d_errors_m).whisker_high);
+  std::vector<sim::BoxPlotSeries> series;
+  for (const scenarios::FractionSummary& f : r.by_fraction) {
+    const auto off = std::count_if(f.one_d_errors_m.begin(), f.one_d_errors_m.end(), [&](double e) { return e > top; });
+    const std::string label = fmt::format("{:.0f} %", 100 * f.landmark_fraction);
+    series.push_back({off > 0 ? fmt::format("{}, {} above", label, off) : label, f.one_d_errors_m,
+                      TargetMedian1d(f.landmark_fraction)});
+  }
+  sim::BoxPlotStyle style;
+  style.y_min = 0.0;
+  style.y_max = top;
+  style.title = fmt::format("{}: 1D error at the reference landmarks", scenario.spec.name);
+  style.y_label = "1D error (m)";
+  style.reference_label = "target median";
+  sim::WriteBoxPlotPng(series, style, out.StagePath("one_d_error_boxplot.png"));
+  out.Add("metrics.json", scenarios::ScenarioMetrics(scenario, r).dump(2) + "\n");
+  out.Add("table.md", table);
+  out.Commit();
+  std::printf("%s\n", table.c_str());
+  std::printf("paper (section 6.2, Fig. 16): sub-decimeter 1D error with 50 %% of the landmarks; 10 loops without a failure\n");
+  std::printf("-> %s/ (metrics.json, table.md, one_d_error_boxplot.png, map/, drives/, runs/) in %.0f s\n", o.out_dir.c_str(),
+              r.wall_s);
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app) {
+  auto o = std::make_shared<RunCommandOptions>();
+  CLI::App* c = app.add_subcommand("run", "Run a scenario: world, map, the chair's drives, localization at each landmark fraction");
+  c->add_option("scenario", o->scenario_file, "Scenario YAML (scenarios/*.yaml; docs/scenarios.md)")->required();
+  c->add_option("--out", o->out_dir, "Output folder (written only when the whole scenario ran)")->required();
+  c->add_option("--jobs", o->jobs, "Localization runs at a time")->check(CLI::Range(1, 64))->capture_default_str();
+  c->callback([o] { Run(*o); });
+}
+
+}  // namespace sws::app

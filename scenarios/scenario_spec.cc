@@ -1,0 +1,31 @@
+#include "scenarios/scenario_spec.h"
+
+#include <fmt/format.h>
+
+#include "stack/common/error.h"
+#include "worlds/world_generator.h"
+
+namespace sws::scenarios {
+
+LoadedScenario LoadScenario(const std::filesystem::path& file) {
+  LoadedScenario s;
+  s.file = file;
+  s.spec = LoadConfigFile<ScenarioSpec>(file);
+  const std::string source = file.string();
+  const auto fail = [&](const std::string& key, const std::string& message) {
+    throw InputError(fmt::format("{}: {}: {}", source, key, message));
+  };
+  // A path names a spec file relative to the scenario; a bare name a shipped world.
+  const std::string& w = s.spec.world;
+  s.world_file = w.find('/') != std::string::npos || w.ends_with(".yaml") ? file.parent_path() / w : worlds::WorldSpecPath(w);
+  if (!std::filesystem::is_regular_file(s.world_file))
+    fail("world", fmt::format("'{}' is neither a shipped world (worlds/*.yaml) nor a file ({} does not exist)", w,
+                              s.world_file.string()));
+  if (s.spec.drive.directions.empty()) fail("drive.directions", "needs at least one of forward, reverse");
+  if (s.spec.localization.landmark_fractions.empty()) fail("localization.landmark_fractions", "needs at least one fraction");
+  if (s.spec.localization.seeds.empty()) fail("localization.seeds", "needs at least one seed");
+  if (s.spec.drive.route != "loop" && s.spec.drive.laps != 1) fail("drive.laps", "laps are for route: loop only");
+  return s;
+}
+
+}  // namespace sws::scenarios

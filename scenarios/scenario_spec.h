@@ -1,0 +1,91 @@
+// A scenario file (docs/scenarios.md): a world, the map the chair localizes on (one the mapping
+// pipeline builds from a trike lap, or the world's ground truth), the chair's drives (route,
+// laps, directions), and the localization runs over them (landmark fractions, false landmarks
+// added to the map, seeds), read strictly: an unknown key, a value out of range or a world file
+// that does not exist is an error naming the file, line and key.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scenarios/localize_run.h"
+#include "stack/common/config.h"
+
+namespace sws::scenarios {
+
+struct ScenarioMapSpec {
+  std::string source = "pipeline";  // pipeline: `sws map build` on a trike lap; ground_truth: the world's poles
+  uint64_t trike_seed = 1;          // the trike lap's sensor noise and driver (pipeline)
+
+  template <class A>
+  void Visit(A& a) {
+    a("source", source, OneOf{{"pipeline", "ground_truth"}});
+    a("trike_seed", trike_seed);
+  }
+};
+
+struct ScenarioDriveSpec {
+  std::string robot = "wheelchair";
+  std::string route = "loop";                        // loop, or A:B between destinations
+  int laps = 1;                                      // of the loop
+  std::vector<std::string> directions = {"forward"}; // forward (the loop counter-clockwise) and/or reverse
+  uint64_t seed = 1;                                 // of the first drive; each further drive adds one
+  // Sensors the localization does not use, not simulated (saves time and disk).
+  std::vector<std::string> sensors_off = {"tof_left", "tof_right"};
+
+  template <class A>
+  void Visit(A& a) {
+    a("robot", robot);
+    a("route", route);
+    a("laps", laps, {1, 1000});
+    a("directions", directions, OneOf{{"forward", "reverse"}});
+    a("seed", seed);
+    a("sensors_off", sensors_off);
+  }
+};
+
+struct ScenarioLocalizationSpec {
+  std::vector<double> landmark_fractions = {1.0};  // share of the map's landmarks kept (each its own run)
+  double false_landmark_fraction = 0.0;            // false landmarks added, as a share of the map's count
+  std::vector<uint64_t> seeds = {1};               // of the filter and the landmark choice (each its own run)
+  LocalizeConfig config;
+
+  template <class A>
+  void Visit(A& a) {
+    a("landmark_fractions", landmark_fractions, {0.0, 1.0});
+    a("false_landmark_fraction", false_landmark_fraction, {0.0, 10.0});
+    a("seeds", seeds);
+    a("config", config);
+  }
+};
+
+struct ScenarioSpec {
+  std::string name;
+  std::string description;
+  std::string world;  // a shipped world's name (worlds/NAME.yaml) or a spec file, relative to the scenario
+  ScenarioMapSpec map;
+  ScenarioDriveSpec drive;
+  ScenarioLocalizationSpec localization;
+
+  template <class A>
+  void Visit(A& a) {
+    a.Required("name", name);
+    a("description", description);
+    a.Required("world", world);
+    a("map", map);
+    a("drive", drive);
+    a("localization", localization);
+  }
+};
+
+struct LoadedScenario {
+  ScenarioSpec spec;
+  std::filesystem::path file;
+  std::filesystem::path world_file;  // resolved
+};
+
+// Reads and checks a scenario file; throws InputError naming file, line and key.
+LoadedScenario LoadScenario(const std::filesystem::path& file);
+
+}  // namespace sws::scenarios

@@ -1,0 +1,23 @@
+// Order statistics of samples.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace sws {
+
+// The q-quantile (0..1) by linear interpolation between order statistics (numpy's default); NaN
+// for no samples.
+inline double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const double at = q * static_cast<double>(v.size() - 1);
+  const size_t i = static_cast<size_t>(std::floor(at));
+  const size_t j = std::min(v.size() - 1, i + 1);
+  return v[i] + (at - static_cast<double>(i)) * (v[j] - v[i]);
+}
+
+inline double Median(std::vector<double> v) { return Quantile(std::move(v), 0.5); }
+
+}  // namespace sws
