@@ -195,9 +195,11 @@ ScenarioResult RunScenario(const LoadedScenario& scenario, io::OutputDirectory& 
 }
 
 std::string ScenarioTable(const LoadedScenario& scenario, const ScenarioResult& result) {
-  std::string t = fmt::format("scenario {}: {} drive(s), {:.0f} m; map: {} ({} landmarks)\n\n", scenario.spec.name,
+  const int false_landmarks = result.map.value("false_landmarks", 0);
+  std::string t = fmt::format("scenario {}: {} drive(s), {:.0f} m; map: {} ({} landmarks{})\n\n", scenario.spec.name,
                               scenario.spec.drive.directions.size(), result.drive_m, result.map["source"].get<std::string>(),
-                              result.map["landmarks"].get<int>());
+                              result.map["landmarks"].get<int>(),
+                              false_landmarks > 0 ? fmt::format(" + {} false", false_landmarks) : "");
   t += "| landmarks | runs | 1D median | 1D p95 | 1D max | RMSE (mean) | max error | failures (lost flag up) | runs without failure | lost on an accurate pose |\n";
   t += "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const FractionSummary& f : result.by_fraction)

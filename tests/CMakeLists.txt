@@ -19,3 +19,5 @@ add_test(NAME cli_map_build_eval COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/ma
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_localize COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/localize_test.sh $<TARGET_FILE:sws>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_scenario_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/scenario_test.sh $<TARGET_FILE:sws>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

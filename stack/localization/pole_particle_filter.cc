@@ -188,7 +188,9 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   const bool unseen_map = expected_sum >= config_.lost_min_expected && health_.seen_fraction < config_.lost_min_seen;
   health_.lost = unexplained_observations && unseen_map;
 
-  if (miss_streak_ >= config_.recovery_after_updates && unseen_map && !near_misses.empty() && config_.recovery_fraction > 0.0) {
+  const bool map_unseen_for_recovery = unseen_map && expected_sum >= config_.recovery_min_expected;
+  if (miss_streak_ >= config_.recovery_after_updates && map_unseen_for_recovery && !near_misses.empty() &&
+      config_.recovery_fraction > 0.0) {
     Reanchor(near_misses, base_from_sensor);
     miss_streak_ = 0;
     ++health_.recoveries;

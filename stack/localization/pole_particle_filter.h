@@ -18,8 +18,9 @@
 // associates again. When, for recovery_after_updates updates with observations, the most likely
 // particle associated nothing although map landmarks were in view, and an observation lies
 // within recovery_radius_m of a map landmark of the same signature ("near miss"), and most of
-// the landmarks expected in view over the health window went unseen (one occluded pole is not
-// enough), a share of the particles is redrawn at the poses that make each near miss an exact
+// the distinct landmarks expected in view over the health window (at least
+// recovery_min_expected of them: one pole the lidar misses is not enough) went unseen, a share
+// of the particles is redrawn at the poses that make each near miss an exact
 // sighting.
 #pragma once
 
@@ -69,6 +70,7 @@ struct PoleParticleFilterConfig {
   double field_of_view_rad = 4.71;  // the nodding Hokuyo's 270 degrees
   // Re-anchoring (see above); recovery_fraction 0 turns it off.
   int recovery_after_updates = 3;
+  int recovery_min_expected = 2;  // distinct landmarks expected (and mostly unseen) over the window
   double recovery_radius_m = 1.5;
   double recovery_fraction = 0.5;
 
@@ -92,6 +94,7 @@ struct PoleParticleFilterConfig {
     a("expected_range_m", expected_range_m, {0.1, 1000.0});
     a("field_of_view_rad", field_of_view_rad, {0.01, 6.3});
     a("recovery_after_updates", recovery_after_updates, {1, 100000});
+    a("recovery_min_expected", recovery_min_expected, {1, 100000});
     a("recovery_radius_m", recovery_radius_m, {0.0, 100.0});
     a("recovery_fraction", recovery_fraction, {0.0, 1.0});
   }

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# sws run on a small scenario (the tiny world, its ground-truth map, a short drive, two landmark
+# fractions and two seeds): the documented files, the summary table, the box plot, the same
+# scenario and seeds giving identical metrics, and bad scenario files (an unknown key, an unknown
+# world, a fraction outside [0, 1], an unknown direction, a missing file) giving exit code 2, a
+# message naming the file and key, and no output.
+set -u
+sws="$1"
+source "$(dirname "$0")/common.sh"
+
+cat >"$tmp/small.yaml" <<'YAML'
+name: small
+world: tiny
+map: {source: ground_truth}
+drive: {route: "1:2", seed: 3}
+localization: {landmark_fractions: [1.0, 0.5], seeds: [1, 2]}
+YAML
+"$sws" run "$tmp/small.yaml" --out "$tmp/run1" >"$tmp/run1.txt" 2>&1 || fail "run: $(cat "$tmp/run1.txt")"
+for f in metrics.json table.md one_d_error_boxplot.png world/landmarks.geojson drives/drive_1_forward.swslog \
+         runs/drive_1_forward_f100_s1/trajectory.tum runs/drive_1_forward_f050_s2/health.csv; do
+  test -s "$tmp/run1/$f" || fail "no $f"
+done
+head -c 8 "$tmp/run1/one_d_error_boxplot.png" | od -An -c | grep -q "P   N   G" || fail "the box plot is not a PNG"
+grep -q "| 100 % | 2 |" "$tmp/run1/table.md" || fail "table lacks the 100 % row: $(cat "$tmp/run1/table.md")"
+grep -q "| 50 % | 2 |" "$tmp/run1/table.md" || fail "table lacks the 50 % row"
+grep -q "| 100 % | 2 |" "$tmp/run1.txt" || fail "the table is not printed"
+for key in by_fraction median_1d_error_m p95_1d_error_m max_1d_error_m localization_failures runs_without_failure; do
+  grep -q "\"$key\"" "$tmp/run1/metrics.json" || fail "metrics.json lacks $key"
+done
+"$sws" run "$tmp/small.yaml" --out "$tmp/run2" --jobs 1 >/dev/null 2>&1 || fail "run again"
+# Identical but for the times measured (two jobs at a time, then one).
+timing='"(wall_s|update_ms_mean|update_ms_p99)"'
+cmp -s <(grep -vE "$timing" "$tmp/run1/metrics.json") <(grep -vE "$timing" "$tmp/run2/metrics.json") ||
+  fail "same scenario and seeds, different metrics"
+
+bad() {  # name, pattern, yaml
+  printf '%s\n' "$3" >"$tmp/bad.yaml"
+  expect_error "$1" "$tmp/bad_out" "$2" run "$tmp/bad.yaml" --out "$tmp/bad_out"
+}
+bad "unknown key" "bad.yaml:3:.*unknown key 'localization.fractions'" $'name: b\nworld: tiny\nlocalization: {fractions: [0.5]}'
+bad "unknown world" "world: 'atlantis' is neither a shipped world" $'name: b\nworld: atlantis'
+bad "fraction above 1" "bad.yaml:3:.*landmark_fractions\\[1\\].*out of range" $'name: b\nworld: tiny\nlocalization: {landmark_fractions: [0.5, 1.5]}'
+bad "unknown direction" "directions\\[0\\].*sideways" $'name: b\nworld: tiny\ndrive: {directions: [sideways]}'
+bad "missing name" "missing required key 'name'" $'world: tiny'
+expect_error "missing file" "$tmp/bad_out" "no_such.yaml" run "$tmp/no_such.yaml" --out "$tmp/bad_out"
+
+[ "$failures" -eq 0 ] && echo "scenario: all checks passed"
+exit $((failures > 0))
