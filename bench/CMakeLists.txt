@@ -29,6 +29,13 @@ target_link_libraries(car_park_slam_benchmark PRIVATE stack_mapping stack_locali
                       CLI11::CLI11 nlohmann_json::nlohmann_json sws_warnings)
 target_compile_definitions(car_park_slam_benchmark PRIVATE SWS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Localization on the Car Park's 15 surveyed poles with the chair's particle filter
+# (bench/car_park_localization_benchmark.cc); skips when ../shared/datasets is absent.
+add_executable(car_park_localization_benchmark car_park_localization_benchmark.cc)
+target_link_libraries(car_park_localization_benchmark PRIVATE stack_localization stack_import stack_perception_2d
+                      CLI11::CLI11 nlohmann_json::nlohmann_json sws_warnings)
+target_compile_definitions(car_park_localization_benchmark PRIVATE SWS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Euclidean clustering: PCL's k-d tree extraction against the voxel-grid union-find.
 add_executable(clustering_benchmark clustering_benchmark.cc)
 target_link_libraries(clustering_benchmark PRIVATE stack_perception benchmark::benchmark sws_warnings)

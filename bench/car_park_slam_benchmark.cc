@@ -27,6 +27,7 @@
 #include "stack/common/rigid_transform.h"
 #include "stack/io/import/acfr_car_park.h"
 #include "stack/localization/bicycle_model.h"
+#include "bench/car_park_run.h"
 #include "bench/trajectory_scoring.h"
 #include "stack/mapping/ekf_slam.h"
 #include "stack/perception/scan_pole_detector.h"
@@ -68,12 +69,8 @@ int main(int argc, char** argv) {
   try {
     namespace import = sws::io::import;
     const import::CarParkData data = import::ReadCarPark(data_dir);
-    const import::UteGeometry ute;
-    sws::localization::BicycleModelConfig bicycle_config;
-    bicycle_config.wheelbase_m = ute.wheelbase_m;
-    bicycle_config.encoder_offset_m = ute.encoder_offset_m;
-    const sws::localization::BicycleModel bicycle(bicycle_config);  // the reference EKF's 0.7 m/s, 7 deg
-    const Rigid2d base_from_laser(ute.laser_a_m, ute.laser_b_m, 0.0);
+    const sws::bench::CarParkVehicle vehicle = sws::bench::UteVehicle();  // the reference EKF's 0.7 m/s, 7 deg
+    const Rigid2d& base_from_laser = vehicle.base_from_laser;
     // The detector's presets place each pole at its nearest return along the cluster's mean
     // bearing (no circle fit: a 6 cm pole gives two to six points spread over the beam footprint,
     // not its arc). That point is the pole's face; the benchmark adds nothing to it by default
@@ -112,52 +109,23 @@ int main(int argc, char** argv) {
       reader.ReadInto(config);
     }
 
-    const auto& odometry = data.odometry;
-    // Dead reckoning of the laser point from `from` to `to` in the body frame at `from`.
-    const auto laser_motion = [&](Time from, Time to) {
-      Rigid2d pose;
-      for (size_t k = 0; k < odometry.size(); ++k) {
-        const Time a = std::max(odometry[k].stamp, from);
-        const Time b = std::min(k + 1 < odometry.size() ? odometry[k + 1].stamp : to, to);
-        if (b <= a) continue;
-        pose = pose * bicycle.Increment(odometry[k].speed_mps, odometry[k].steering_rad, b - a).previous_from_current;
-      }
-      return (pose * base_from_laser).translation() - base_from_laser.translation();
-    };
-    // Start: the laser at the first fix; heading from the first 2 m of GPS motion.
     const import::LocalFix& start = data.gps.front();
-    size_t j = 1;
-    while (j < data.gps.size() && (data.gps[j].east_north_m - start.east_north_m).norm() < 2.0) ++j;
-    SWS_CHECK(j < data.gps.size(), "the GPS never moves 2 m");
-    const Eigen::Vector2d gps_motion = data.gps[j].east_north_m - start.east_north_m;
-    const Eigen::Vector2d body_motion = laser_motion(start.stamp, data.gps[j].stamp);
-    const double heading = std::atan2(gps_motion.y(), gps_motion.x()) - std::atan2(body_motion.y(), body_motion.x());
-    const Rigid2d map_from_base_start =
-        Rigid2d(start.east_north_m, heading) * Rigid2d(-base_from_laser.translation(), 0.0);
+    const Rigid2d map_from_base_start = sws::bench::CarParkStartPose(data, vehicle);
     const double sigma_heading = 0.02;  // 2 m chord against 2-3 cm GPS noise and odometry error
 
     const auto run_start = std::chrono::steady_clock::now();
     sws::mapping::EkfSlam ekf(map_from_base_start,
                               Eigen::Vector3d(0.03 * 0.03, 0.03 * 0.03, sigma_heading * sigma_heading).asDiagonal(),
                               config);
-    size_t k = 0;
-    while (k + 1 < odometry.size() && odometry[k + 1].stamp <= start.stamp) ++k;
-    Time now = start.stamp;
+    sws::bench::CarParkOdometry odometry(data, vehicle, start.stamp);
     std::vector<std::pair<Time, Rigid2d>> track;
     Rigid2d odom_from_base;
     const auto advance = [&](Time to) {
-      while (now < to && k < odometry.size()) {
-        const Time next = k + 1 < odometry.size() ? odometry[k + 1].stamp : to;
-        const Time end = std::min(next, to);
-        if (end > now) {
-          const auto inc = bicycle.Increment(odometry[k].speed_mps, odometry[k].steering_rad, end - now);
-          ekf.Predict(inc.previous_from_current, inc.covariance);
-          odom_from_base = odom_from_base * inc.previous_from_current;  // dead reckoning, for the confirmer
-          track.push_back({end, ekf.Pose()});
-        }
-        now = end;
-        if (end == next) ++k;
-      }
+      odometry.AdvanceTo(to, [&](const sws::localization::BicycleIncrement& inc, Time end) {
+        ekf.Predict(inc.previous_from_current, inc.covariance);
+        odom_from_base = odom_from_base * inc.previous_from_current;  // dead reckoning, for the confirmer
+        track.push_back({end, ekf.Pose()});
+      });
     };
     sws::mapping::EkfSlamUpdateStats total;
     int detections = 0;
@@ -222,13 +190,7 @@ int main(int argc, char** argv) {
     }
     const int others = static_cast<int>(std::count(used.begin(), used.end(), false));
     // Trajectory of the laser (the antenna) against the RTK-grade GPS, no alignment.
-    std::vector<double> trajectory;
-    for (const import::LocalFix& fix : data.gps) {
-      auto it = std::lower_bound(track.begin(), track.end(), fix.stamp,
-                                 [](const auto& s, Time t) { return s.first < t; });
-      if (it == track.end() || it == track.begin()) continue;
-      trajectory.push_back((it->second * base_from_laser.translation() - fix.east_north_m).norm());
-    }
+    const std::vector<double> trajectory = sws::bench::LaserErrorsAgainstGps(track, data.gps, base_from_laser);
 
     std::printf("Car Park EKF SLAM (no prior map, geometric pole detector %s, no intensity): %zu scans, %d detections\n",
                 detector_name.c_str(), data.scans.size(), detections);
