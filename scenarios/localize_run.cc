@@ -85,6 +85,81 @@ localization::WheelGyroOdometryConfig OdometryConfig(const io::LogReader& log) {
   return c;
 }
 
+// The landmarks a range-bearing log carries in its metadata (`sws import range-bearing`), exact;
+// a radius of -1 (not given) becomes signature 0.
+mapping::LandmarkMapFile LogLandmarks(const io::LogReader& log) {
+  mapping::LandmarkMapFile map;
+  map.origin = LogOrigin(log);
+  try {
+    for (const auto& j : nlohmann::json::parse(log.Metadata("landmarks").value_or("[]"))) {
+      mapping::Landmark l;
+      l.id = j.at("id").get<int>();
+      l.position_m = {j.at("x_m").get<double>(), j.at("y_m").get<double>()};
+      l.covariance_m2.setZero();
+      l.signature_m = std::max(0.0, j.value("radius_m", -1.0));
+      l.signature_sigma_m = 0.0;
+      map.landmarks.push_back(l);
+    }
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("{}: metadata 'landmarks' is not a list of {{id, x_m, y_m, radius_m}}: {}", log.path().string(), e.what()));
+  }
+  if (map.landmarks.empty()) throw InputError(log.path().string() + ": metadata has no landmarks; give --map");
+  return map;
+}
+
+using UpdateFn = std::function<void(const std::vector<localization::PoleMeasurement>&, const Rigid2d&, Time)>;
+
+// The chair's sensors (sections 5.1-5.3): gyrodometry from the encoders and the IMU, the nodding
+// lidar's sweeps registered on it, the poles segmented in each sweep, handed to `update` at the
+// odometry's latest time.
+void RunChairLog(const io::LogReader& log, const LocalizeOptions& o, localization::PoleParticleFilter& filter,
+                 const std::function<Rigid2d(Time)>& start_pose, const Eigen::Matrix3d& start_covariance,
+                 const UpdateFn& update, LocalizeResult* r, const std::function<void(double, double)>& progress) {
+  localization::WheelGyroOdometryConfig odometry_config = OdometryConfig(log);
+  odometry_config.moving_bias_time_constant_s = o.config.gyro_bias_time_constant_s;
+  localization::WheelGyroOdometry odometry(odometry_config);
+  Track odom;
+  const Rigid3d base_from_lidar = LidarMount(log, "lidar_nodding");
+  perception::SweepAggregator aggregator(base_from_lidar, [&](Time t) { return Lift(odom.At(t)); });
+  const Eigen::Vector2d lidar_xy = base_from_lidar.translation().head<2>();
+  bool started = false;
+  std::deque<msgs::LaserScan> scans;  // waiting for the odometry to reach their last beam
+  const auto handle_sweep = [&](const msgs::PointCloud& sweep, Time now) {
+    ++r->sweeps;
+    std::vector<localization::PoleMeasurement> z;
+    for (const perception::SweepPole& p : perception::SegmentSweepPoles(sweep.points_m, lidar_xy, o.config.segmentation))
+      z.push_back(p.z);
+    // The sweep is in the base frame at its end; the filter is at `now`.
+    update(z, odom.At(now).inverse() * odom.At(sweep.stamp), now);
+  };
+  const Time start = log.start_time(), end = log.end_time();
+  io::LogCursor cursor = log.Merge({"wheel_ticks", "imu", "servo", "lidar_nodding"});
+  int64_t count = 0;
+  while (std::optional<io::LogRecord> rec = cursor.Next()) {
+    if (const auto* imu = std::get_if<msgs::Imu>(&rec->message)) {
+      odometry.AddImu(*imu);
+    } else if (const auto* servo = std::get_if<msgs::ServoAngle>(&rec->message)) {
+      aggregator.AddServo(*servo);
+    } else if (const auto* scan = std::get_if<msgs::LaserScan>(&rec->message)) {
+      if (started) scans.push_back(*scan);
+    } else if (const auto* ticks = std::get_if<msgs::WheelTicks>(&rec->message)) {
+      const std::optional<localization::OdometryStep> step = odometry.AddTicks(*ticks);
+      odom.Add(ticks->stamp, odometry.pose());
+      if (!started) {
+        filter.Initialize(start_pose(ticks->stamp), start_covariance);
+        started = true;
+        continue;
+      }
+      if (step) filter.Predict(step->v_mps, step->omega_radps, (step->to - step->from).seconds(), step->slipping);
+      while (!scans.empty() && scans.front().BeamTime(scans.front().size() - 1) <= ticks->stamp) {
+        for (const msgs::PointCloud& sweep : aggregator.AddScan(scans.front())) handle_sweep(sweep, ticks->stamp);
+        scans.pop_front();
+      }
+      if (progress && ++count % 500 == 0) progress((ticks->stamp - start).seconds(), (end - start).seconds());
+    }
+  }
+}
+
 // The true poles of the log's world, regenerated from the spec and seed a simulated log records;
 // empty for a log without them (a real recording).
 std::vector<Eigen::Vector2d> TruePoles(const io::LogReader& log) {
@@ -133,19 +208,34 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
     throw InputError(fmt::format("--landmark-fraction: {} is not within [0, 1]", o.landmark_fraction));
   const io::LogReader log(o.log_file);
   const std::string file = o.log_file.string();
-  for (const char* s : {"wheel_ticks", "imu", "servo", "lidar_nodding", "ground_truth"}) {
+  // A chair log (`sws sim record --robot wheelchair`) or a range-bearing one (`sws import range-bearing`).
+  const bool range_bearing = log.FindStream("poles") && log.FindStream("odometry");
+  for (const char* s : range_bearing ? std::vector<const char*>{"odometry", "poles"}
+                                     : std::vector<const char*>{"wheel_ticks", "imu", "servo", "lidar_nodding", "ground_truth"}) {
     const io::StreamInfo& info = log.Stream(s);  // throws naming the missing stream
     if (info.count == 0) throw InputError(fmt::format("{}: stream '{}' is empty", file, s));
   }
 
   // The map, checked against the log's world, thinned to the landmark fraction.
-  const std::filesystem::path map_file = o.map ? o.map_dir : o.map_dir / "landmarks.geojson";
-  const mapping::LandmarkMapFile map = o.map ? *o.map : mapping::ReadLandmarkMapGeoJson(map_file);
+  std::string map_file;
+  mapping::LandmarkMapFile map;
+  if (o.map) {
+    map_file = o.map_dir.string();
+    map = *o.map;
+  } else if (!o.map_dir.empty()) {
+    map_file = (o.map_dir / "landmarks.geojson").string();
+    map = mapping::ReadLandmarkMapGeoJson(map_file);
+  } else if (range_bearing) {
+    map_file = file + ": metadata landmarks";
+    map = LogLandmarks(log);
+  } else {
+    throw InputError("--map: a chair log needs a map folder (landmarks.geojson)");
+  }
   const GeoOrigin origin = LogOrigin(log);
   if (std::abs(map.origin.latitude_deg - origin.latitude_deg) > 1e-7 ||
       std::abs(map.origin.longitude_deg - origin.longitude_deg) > 1e-7)
     throw InputError(fmt::format("{}: the map's origin ({:.7f}, {:.7f}) is not the log's ({:.7f}, {:.7f}): a map of another world",
-                                 map_file.string(), map.origin.latitude_deg, map.origin.longitude_deg, origin.latitude_deg,
+                                 map_file, map.origin.latitude_deg, map.origin.longitude_deg, origin.latitude_deg,
                                  origin.longitude_deg));
   std::vector<localization::MapLandmark> landmarks;
   for (const mapping::Landmark& l : map.landmarks) {
@@ -166,67 +256,67 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
 
   // Ground truth: the start, and the score.
   Track truth;
-  for (const msgs::PoseStamped& p : log.Read<msgs::PoseStamped>("ground_truth"))
-    truth.Add(p.stamp, Rigid2d(p.parent_from_child.translation().head<2>(), p.parent_from_child.Yaw()));
-
-  localization::WheelGyroOdometryConfig odometry_config = OdometryConfig(log);
-  odometry_config.moving_bias_time_constant_s = o.config.gyro_bias_time_constant_s;
-  localization::WheelGyroOdometry odometry(odometry_config);
-  Track odom;
-  const Rigid3d base_from_lidar = LidarMount(log, "lidar_nodding");
-  perception::SweepAggregator aggregator(base_from_lidar, [&](Time t) { return Lift(odom.At(t)); });
-  const Eigen::Vector2d lidar_xy = base_from_lidar.translation().head<2>();
+  if (log.FindStream("ground_truth"))
+    for (const msgs::PoseStamped& p : log.Read<msgs::PoseStamped>("ground_truth"))
+      truth.Add(p.stamp, Rigid2d(p.parent_from_child.translation().head<2>(), p.parent_from_child.Yaw()));
+  const auto start_pose = [&](Time t) { return truth.empty() ? Rigid2d() : truth.At(t); };
+  const Eigen::Matrix3d start_covariance = Eigen::Vector3d(o.config.initial_sigma_m * o.config.initial_sigma_m,
+                                                           o.config.initial_sigma_m * o.config.initial_sigma_m,
+                                                           o.config.initial_sigma_rad * o.config.initial_sigma_rad)
+                                               .asDiagonal();
   localization::PoleParticleFilter filter(grid, o.config.filter, RandomStream(o.seed, "particle_filter"));
-  bool started = false;
-  std::deque<msgs::LaserScan> scans;  // waiting for the odometry to reach their last beam
   LocalizeResult r;
   r.map_landmarks = static_cast<int>(map.landmarks.size());
   r.used_landmarks = static_cast<int>(landmarks.size());
   std::vector<double> update_ms;
-
-  const auto handle_sweep = [&](const msgs::PointCloud& sweep, Time now) {
-    ++r.sweeps;
-    std::vector<localization::PoleMeasurement> z;
-    for (const perception::SweepPole& p : perception::SegmentSweepPoles(sweep.points_m, lidar_xy, o.config.segmentation))
-      z.push_back(p.z);
-    // The sweep is in the base frame at its end; the filter is at `now`.
-    const Rigid2d now_from_sweep = odom.At(now).inverse() * odom.At(sweep.stamp);
+  const auto update = [&](const std::vector<localization::PoleMeasurement>& z, const Rigid2d& base_from_sensor, Time now) {
     const auto t0 = std::chrono::steady_clock::now();
-    filter.Update(z, now_from_sweep);
+    filter.Update(z, base_from_sensor);
     update_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     r.trajectory.push_back({now, filter.MeanPose(), filter.PoseCovariance(), filter.health()});
   };
-
   const Time start = log.start_time(), end = log.end_time();
-  io::LogCursor cursor = log.Merge({"wheel_ticks", "imu", "servo", "lidar_nodding"});
-  int64_t count = 0;
-  while (std::optional<io::LogRecord> rec = cursor.Next()) {
-    if (const auto* imu = std::get_if<msgs::Imu>(&rec->message)) {
-      odometry.AddImu(*imu);
-    } else if (const auto* servo = std::get_if<msgs::ServoAngle>(&rec->message)) {
-      aggregator.AddServo(*servo);
-    } else if (const auto* scan = std::get_if<msgs::LaserScan>(&rec->message)) {
-      if (started) scans.push_back(*scan);
-    } else if (const auto* ticks = std::get_if<msgs::WheelTicks>(&rec->message)) {
-      const std::optional<localization::OdometryStep> step = odometry.AddTicks(*ticks);
-      odom.Add(ticks->stamp, odometry.pose());
+
+  if (range_bearing) {
+    // Odometry (v, w) holds until the next sample; observations are in the robot frame.
+    io::LogCursor cursor = log.Merge({"odometry", "poles"});
+    std::optional<msgs::VelocityCommand> control;
+    Time at;
+    bool started = false;
+    int64_t count = 0;
+    while (std::optional<io::LogRecord> rec = cursor.Next()) {
+      const Time t = io::StampOf(rec->message);
       if (!started) {
-        filter.Initialize(truth.At(ticks->stamp), Eigen::Vector3d(o.config.initial_sigma_m * o.config.initial_sigma_m,
-                                                                  o.config.initial_sigma_m * o.config.initial_sigma_m,
-                                                                  o.config.initial_sigma_rad * o.config.initial_sigma_rad)
-                                                      .asDiagonal());
+        filter.Initialize(start_pose(t), start_covariance);
         started = true;
-        continue;
+        at = t;
       }
-      if (step) filter.Predict(step->v_mps, step->omega_radps, (step->to - step->from).seconds(), step->slipping);
-      while (!scans.empty() && scans.front().BeamTime(scans.front().size() - 1) <= ticks->stamp) {
-        for (const msgs::PointCloud& sweep : aggregator.AddScan(scans.front())) handle_sweep(sweep, ticks->stamp);
-        scans.pop_front();
+      if (control && t > at) filter.Predict(control->linear_mps, control->angular_radps, (t - at).seconds());
+      at = std::max(at, t);
+      if (const auto* c = std::get_if<msgs::VelocityCommand>(&rec->message)) control = *c;
+      if (const auto* poles = std::get_if<msgs::PoleDetections>(&rec->message)) {
+        ++r.sweeps;
+        std::vector<localization::PoleMeasurement> z;
+        for (const msgs::PoleDetection& d : poles->detections)
+          z.push_back({d.range_m, d.bearing_rad, d.radius_m >= 0 ? d.radius_m : 0.0});
+        update(z, Rigid2d(), t);
       }
-      if (progress && ++count % 500 == 0) progress((ticks->stamp - start).seconds(), (end - start).seconds());
+      if (progress && ++count % 500 == 0) progress((t - start).seconds(), (end - start).seconds());
     }
+  } else {
+    RunChairLog(log, o, filter, start_pose, start_covariance, update, &r, progress);
   }
-  if (r.trajectory.empty()) throw InputError(file + ": no nodding-lidar sweep could be localized (no servo readings or scans?)");
+  if (r.trajectory.empty()) throw InputError(file + ": no observation could be localized (no servo readings or scans?)");
+  if (truth.empty()) {
+    // Nothing to score against: the run and its costs only.
+    double ms_sum = 0;
+    for (double m : update_ms) ms_sum += m;
+    r.metrics = {{"update_ms_mean", ms_sum / update_ms.size()}, {"update_ms_p99", Quantile(update_ms, 0.99)},
+                 {"updates", update_ms.size()},      {"map_landmarks", r.map_landmarks},
+                 {"used_landmarks", r.used_landmarks}, {"landmark_fraction", o.landmark_fraction},
+                 {"particles", o.config.filter.particles}, {"seed", o.seed}, {"ground_truth", false}};
+    return r;
+  }
 
   // Metrics (docs/localization.md), against the true pose at each update.
   std::vector<Rigid2d> true_pose;

@@ -21,3 +21,5 @@ add_test(NAME cli_localize COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/localize
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_scenario_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/scenario_test.sh $<TARGET_FILE:sws>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_import_range_bearing COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/range_bearing_test.sh $<TARGET_FILE:sws>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

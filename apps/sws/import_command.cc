@@ -1,4 +1,4 @@
-// sws import car-park / victoria-park: real ACFR recordings into .swslog run logs
+// sws import car-park / victoria-park / range-bearing: real recordings into .swslog run logs
 // (docs/datasets.md). The dataset folder is checked in full before anything is written.
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +8,7 @@
 #include "apps/sws/commands.h"
 #include "stack/io/import/acfr_car_park.h"
 #include "stack/io/import/acfr_victoria_park.h"
+#include "stack/io/import/range_bearing.h"
 
 namespace sws::app {
 
@@ -44,6 +45,26 @@ void AddImportCommand(CLI::App& app) {
   victoria->add_option("dir", vp->dir, "Dataset folder (holds text/odometry.txt, tree_detections/, ...)")->required();
   victoria->add_option("--out", vp->out, "Output log (.swslog); written only when complete")->required();
   victoria->callback([vp] { PrintSummary(io::import::ImportVictoriaPark(vp->dir, vp->out), "Victoria Park"); });
+
+  struct RangeBearingOptions {
+    io::import::RangeBearingFiles files;
+    std::filesystem::path ground_truth, out;
+    double wheelbase_m = 0.0;
+  };
+  auto rb = std::make_shared<RangeBearingOptions>();
+  CLI::App* range_bearing = import->add_subcommand(
+      "range-bearing", "Your own dataset: odometry, range-bearing landmark observations, landmarks, ground truth (docs/datasets.md)");
+  range_bearing->add_option("--odometry", rb->files.odometry, "t_s v_mps w_radps (or t_s v_mps steer_rad with --wheelbase)")->required();
+  range_bearing->add_option("--observations", rb->files.observations, "t_s landmark_id range_m bearing_rad [radius_m]")->required();
+  range_bearing->add_option("--landmarks", rb->files.landmarks, "id x_m y_m [radius_m]")->required();
+  range_bearing->add_option("--groundtruth", rb->ground_truth, "t_s x_m y_m theta_rad");
+  CLI::Option* wheelbase = range_bearing->add_option("--wheelbase", rb->wheelbase_m, "Wheelbase (m): the odometry's third column is a steering angle");
+  range_bearing->add_option("--out", rb->out, "Output log (.swslog); written only when complete")->required();
+  range_bearing->callback([rb, wheelbase] {
+    if (!rb->ground_truth.empty()) rb->files.ground_truth = rb->ground_truth;
+    if (wheelbase->count() > 0) rb->files.wheelbase_m = rb->wheelbase_m;
+    PrintSummary(io::import::ImportRangeBearing(rb->files, rb->out), "range-bearing files");
+  });
 }
 
 }  // namespace sws::app

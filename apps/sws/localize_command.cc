@@ -39,15 +39,20 @@ void Run(LocalizeCommandOptions& o) {
   out.Add("metrics.json", metrics.dump(2) + "\n");
   out.Commit();
   const auto& m = r.metrics;
-  std::printf("localize %s on %s (%d of %d landmarks) -> %s/\n", o.run.log_file.c_str(), o.run.map_dir.c_str(),
-              r.used_landmarks, r.map_landmarks, o.out_dir.c_str());
-  std::printf("  %d sweeps; position error RMSE %.3f m, median %.3f m, max %.3f m; heading RMSE %.4f rad\n", r.sweeps,
-              m["rmse_m"].get<double>(), m["median_error_m"].get<double>(), m["max_error_m"].get<double>(),
-              m["heading_rmse_rad"].get<double>());
-  std::printf("  1D error at %d reference landmarks: median %.3f m, p95 %.3f m (paper, Fig. 16: sub-decimeter)\n",
-              m["reference_landmarks"].get<int>(), m["median_1d_error_m"].get<double>(), m["p95_1d_error_m"].get<double>());
-  std::printf("  lost events %d, localization failures %d; update %.3f ms mean, %.3f ms p99\n", m["lost_events"].get<int>(),
-              m["localization_failures"].get<int>(), m["update_ms_mean"].get<double>(), m["update_ms_p99"].get<double>());
+  std::printf("localize %s on %s (%d of %d landmarks) -> %s/\n", o.run.log_file.c_str(),
+              o.run.map_dir.empty() ? "its landmarks" : o.run.map_dir.c_str(), r.used_landmarks, r.map_landmarks, o.out_dir.c_str());
+  if (m.contains("rmse_m")) {
+    std::printf("  %d updates; position error RMSE %.3f m, median %.3f m, max %.3f m; heading RMSE %.4f rad\n", r.sweeps,
+                m["rmse_m"].get<double>(), m["median_error_m"].get<double>(), m["max_error_m"].get<double>(),
+                m["heading_rmse_rad"].get<double>());
+    std::printf("  1D error at %d reference landmarks: median %.3f m, p95 %.3f m (paper, Fig. 16: sub-decimeter)\n",
+                m["reference_landmarks"].get<int>(), m["median_1d_error_m"].get<double>(), m["p95_1d_error_m"].get<double>());
+    std::printf("  lost events %d, localization failures %d; update %.3f ms mean, %.3f ms p99\n", m["lost_events"].get<int>(),
+                m["localization_failures"].get<int>(), m["update_ms_mean"].get<double>(), m["update_ms_p99"].get<double>());
+  } else {
+    std::printf("  %d updates (no ground truth to score against); update %.3f ms mean, %.3f ms p99\n", r.sweeps,
+                m["update_ms_mean"].get<double>(), m["update_ms_p99"].get<double>());
+  }
   std::printf("%s\n", r.metrics.dump().c_str());
 }
 
@@ -56,9 +61,12 @@ void Run(LocalizeCommandOptions& o) {
 void AddLocalizeCommand(CLI::App& app) {
   auto o = std::make_shared<LocalizeCommandOptions>();
   CLI::App* c = app.add_subcommand("localize", "Localize a recorded chair run on a landmark map (particle filter, section 5.4)");
-  c->add_option("log", o->run.log_file, "Chair log (.swslog) from `sws sim record --robot wheelchair`")->required();
-  c->add_option("--map", o->run.map_dir, "Map folder with landmarks.geojson: `sws map build`'s output, or a world's (ground truth)")
+  c->add_option("log", o->run.log_file,
+                "Chair log (.swslog) from `sws sim record --robot wheelchair`, or a log from `sws import range-bearing`")
       ->required();
+  c->add_option("--map", o->run.map_dir,
+                "Map folder with landmarks.geojson: `sws map build`'s output, or a world's (ground truth); a range-bearing "
+                "log's own landmarks when absent");
   c->add_option("--landmark-fraction", o->run.landmark_fraction, "Keep this share of the map's landmarks, chosen by the seed")
       ->capture_default_str();
   c->add_option("--seed", o->run.seed, "Seed of the particle filter and the landmark choice")->capture_default_str();

@@ -12,7 +12,9 @@
 namespace sws::io::import {
 namespace fs = std::filesystem;
 
-std::vector<TextRow> ReadTextTable(const fs::path& file, size_t columns) {
+std::vector<TextRow> ReadTextTable(const fs::path& file, size_t columns) { return ReadTextTable(file, columns, columns); }
+
+std::vector<TextRow> ReadTextTable(const fs::path& file, size_t min_columns, size_t max_columns) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw InputError(fmt::format("{}: no such file", file.string()));
   std::ifstream in(file);
@@ -26,7 +28,7 @@ std::vector<TextRow> ReadTextTable(const fs::path& file, size_t columns) {
     if (i == std::string::npos || text[i] == '#') continue;
     TextRow row;
     row.line = line;
-    row.values.reserve(columns);
+    row.values.reserve(max_columns);
     const char* p = text.data() + i;
     const char* end = text.data() + text.size();
     while (p < end) {
@@ -42,9 +44,12 @@ std::vector<TextRow> ReadTextTable(const fs::path& file, size_t columns) {
       p = next;
       while (p < end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
     }
-    if (row.values.size() != columns) {
-      throw InputError(
-          fmt::format("{}:{}: {} columns, expected {}", file.string(), line, row.values.size(), columns));
+    const size_t expected = rows.empty() ? 0 : rows.front().values.size();  // every row as wide as the first
+    if (row.values.size() < min_columns || row.values.size() > max_columns || (expected > 0 && row.values.size() != expected)) {
+      const std::string wanted = expected > 0 ? fmt::format("{} (as line {})", expected, rows.front().line)
+                                 : min_columns == max_columns ? fmt::format("{}", min_columns)
+                                                               : fmt::format("{} to {}", min_columns, max_columns);
+      throw InputError(fmt::format("{}:{}: {} columns, expected {}", file.string(), line, row.values.size(), wanted));
     }
     for (size_t c = 0; c < row.values.size(); ++c) {
       if (!std::isfinite(row.values[c])) {

@@ -28,6 +28,9 @@ struct TextRow {
 // skipped; every other line must hold exactly `columns` numbers. Throws InputError "FILE: no such
 // file" for a missing file and "FILE:LINE: ..." for a malformed row.
 std::vector<TextRow> ReadTextTable(const std::filesystem::path& file, size_t columns);
+// The same with optional trailing columns: every row has the first row's count, within
+// [min_columns, max_columns].
+std::vector<TextRow> ReadTextTable(const std::filesystem::path& file, size_t min_columns, size_t max_columns);
 
 // Throws InputError "FILE:LINE: ..." unless column 0 (time, s) of consecutive rows increases
 // (strictly, or non-strictly when `allow_equal`).
