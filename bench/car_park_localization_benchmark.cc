@@ -116,15 +116,15 @@ int main(int argc, char** argv) {
                 "intensity): %zu scans, %d detections, %zu GPS fixes scored\n",
                 particles, data.scans.size(), detections, errors.size());
     std::printf("  laser vs GPS: RMSE %.3f m, median %.3f m, max %.3f m (textbook EKF with intensity: 0.122 m, 0.057 m)\n",
-                sws::bench::Rms(errors), sws::Median(errors), max_error);
+                sws::RootMeanSquare(errors), sws::Median(errors), max_error);
     std::printf("  dead reckoning: RMSE %.3f m, %.3f m at the end (reference: 2.5 m, 7.8 m); lost at %d of %d updates; %.3f s\n",
-                sws::bench::Rms(dr_errors), dr_errors.back(), lost_updates, updates, run_s);
+                sws::RootMeanSquare(dr_errors), dr_errors.back(), lost_updates, updates, run_s);
     nlohmann::ordered_json out;
     out["benchmark"] = "car_park_localization";
-    out["rmse_m"] = sws::bench::Rms(errors);
+    out["rmse_m"] = sws::RootMeanSquare(errors);
     out["median_error_m"] = sws::Median(errors);
     out["max_error_m"] = max_error;
-    out["dead_reckoning_rmse_m"] = sws::bench::Rms(dr_errors);
+    out["dead_reckoning_rmse_m"] = sws::RootMeanSquare(dr_errors);
     out["dead_reckoning_final_error_m"] = dr_errors.back();
     out["gps_fixes"] = errors.size();
     out["detections"] = detections;

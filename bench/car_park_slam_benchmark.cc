@@ -38,7 +38,7 @@ using sws::Rigid2d;
 using sws::Time;
 
 using sws::bench::FitRigid;
-using sws::bench::Rms;
+using sws::RootMeanSquare;
 
 }  // namespace
 
@@ -198,16 +198,16 @@ int main(int argc, char** argv) {
                 map.size(), truth.size(), data.poles.size(), match_radius_m, others);
     std::printf("  pole RMSE without alignment %.3f m; after a best-fit rigid alignment %.3f m (the alignment: %.4f rad, "
                 "%.3f m)\n",
-                Rms(raw), Rms(aligned), truth_from_map.rotation(), truth_from_map.translation().norm());
-    std::printf("  laser trajectory vs GPS, no alignment: RMSE %.3f m; run time %.3f s\n", Rms(trajectory), run_s);
+                RootMeanSquare(raw), RootMeanSquare(aligned), truth_from_map.rotation(), truth_from_map.translation().norm());
+    std::printf("  laser trajectory vs GPS, no alignment: RMSE %.3f m; run time %.3f s\n", RootMeanSquare(trajectory), run_s);
     nlohmann::ordered_json out;
     out["benchmark"] = "car_park_ekf_slam";
     out["landmarks"] = map.size();
     out["surveyed_poles_mapped"] = truth.size();
     out["other_landmarks"] = others;
-    out["rmse_m"] = Rms(raw);
-    out["rmse_aligned_m"] = Rms(aligned);
-    out["trajectory_rmse_m"] = Rms(trajectory);
+    out["rmse_m"] = RootMeanSquare(raw);
+    out["rmse_aligned_m"] = RootMeanSquare(aligned);
+    out["trajectory_rmse_m"] = RootMeanSquare(trajectory);
     out["updates"] = total.updated;
     out["discarded"] = total.discarded;
     out["run_time_s"] = run_s;

@@ -12,12 +12,6 @@
 
 namespace sws::bench {
 
-inline double Rms(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x * x;
-  return v.empty() ? NAN : std::sqrt(s / static_cast<double>(v.size()));
-}
-
 inline double Percentile(std::vector<double> v, double q) {
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());

@@ -37,7 +37,7 @@ using sws::bench::FitRigid;
 using sws::bench::FitRigidRobust;
 using sws::Median;
 using sws::bench::Percentile;
-using sws::bench::Rms;
+using sws::RootMeanSquare;
 
 using sws::Rigid2d;
 using sws::Time;
@@ -334,14 +334,14 @@ int main(int argc, char** argv) {
     std::printf("\n");
     const auto print_score = [](const char* what, const Score& score) {
       std::printf("  SLAM vs %-38s RMSE %.3f m, median %.3f m, p90 %.3f m, max %.3f m (%zu fixes)\n", what,
-                  Rms(score.errors), Median(score.errors), Percentile(score.errors, 0.9),
+                  RootMeanSquare(score.errors), Median(score.errors), Percentile(score.errors, 0.9),
                   *std::max_element(score.errors.begin(), score.errors.end()), score.errors.size());
     };
     print_score("GPS, jump filter + documented failure:", slam);
     print_score("GPS, jump + automatic failing filter:", slam_auto);
     print_score("GPS, jump filter only:", slam_jump);
     print_score("GPS, every fix (no filter):", slam_all);
-    std::printf("  dead reckoning vs GPS:                 RMSE %.3f m, median %.3f m\n", Rms(dr.errors), Median(dr.errors));
+    std::printf("  dead reckoning vs GPS:                 RMSE %.3f m, median %.3f m\n", RootMeanSquare(dr.errors), Median(dr.errors));
     std::printf("  run time %.2f s (SLAM loop, one core) + %.2f s reading the text files\n", run_s, read_s);
 
     if (!out_dir.empty()) {
@@ -377,22 +377,22 @@ int main(int argc, char** argv) {
     j["landmarks_seen_50"] = seen_at_least(50);
     j["landmark_nearest_median_m"] = Median(nearest);
     j["landmark_pairs_within_3m"] = close_pairs;
-    j["rmse_m"] = Rms(slam.errors);
+    j["rmse_m"] = RootMeanSquare(slam.errors);
     j["median_m"] = Median(slam.errors);
     j["p90_m"] = Percentile(slam.errors, 0.9);
     j["max_m"] = *std::max_element(slam.errors.begin(), slam.errors.end());
     j["gps_fixes_kept"] = kept_documented;
     j["gps_documented_failure_s"] = {kGpsFailureFromS, kGpsFailureToS};
-    j["rmse_automatic_failing_filter_m"] = Rms(slam_auto.errors);
+    j["rmse_automatic_failing_filter_m"] = RootMeanSquare(slam_auto.errors);
     j["median_automatic_failing_filter_m"] = Median(slam_auto.errors);
     j["gps_fixes_automatic_failing_filter"] = kept;
     j["gps_failing_spans_s"] = failing_spans;
-    j["rmse_jump_filter_only_m"] = Rms(slam_jump.errors);
+    j["rmse_jump_filter_only_m"] = RootMeanSquare(slam_jump.errors);
     j["median_jump_filter_only_m"] = Median(slam_jump.errors);
     j["gps_fixes_jump_filter_only"] = kept_jump;
-    j["rmse_all_fixes_m"] = Rms(slam_all.errors);
+    j["rmse_all_fixes_m"] = RootMeanSquare(slam_all.errors);
     j["median_all_fixes_m"] = Median(slam_all.errors);
-    j["dead_reckoning_rmse_m"] = Rms(dr.errors);
+    j["dead_reckoning_rmse_m"] = RootMeanSquare(dr.errors);
     j["dead_reckoning_median_m"] = Median(dr.errors);
     j["gps_fixes"] = data.gps.size();
     j["updates"] = total.updated;

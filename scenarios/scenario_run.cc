@@ -12,6 +12,8 @@
 #include "stack/common/error.h"
 #include "stack/common/statistics.h"
 #include "stack/io/swslog_reader.h"
+#include "stack/msgs/gps_fix.h"
+#include "stack/msgs/pose.h"
 #include "stack/mapping/anchors_file.h"
 #include "stack/mapping/map_builder.h"
 #include "stack/mapping/map_evaluation.h"
@@ -47,6 +49,24 @@ mapping::GroundTruth TruthOf(const worlds::World& world) {
   mapping::GroundTruth truth;
   for (const worlds::Pole& p : world.poles) truth.poles.push_back({p.id, worlds::PoleTypeName(p.type), p.position});
   return truth;
+}
+
+// Each valid GPS fix of a drive against the true base position at its time (the chair's antenna
+// is above its base).
+std::vector<double> GpsAloneErrors(const std::filesystem::path& log_file, const MapFrame& frame) {
+  const io::LogReader log(log_file);
+  if (!log.FindStream("gps") || !log.FindStream("ground_truth")) return {};
+  const std::vector<msgs::PoseStamped> truth = log.Read<msgs::PoseStamped>("ground_truth");
+  std::vector<double> errors;
+  for (const msgs::GpsFix& fix : log.Read<msgs::GpsFix>("gps")) {
+    if (!fix.valid) continue;
+    const auto it = std::lower_bound(truth.begin(), truth.end(), fix.stamp,
+                                     [](const msgs::PoseStamped& p, Time t) { return p.stamp < t; });
+    if (it == truth.end()) continue;
+    const Eigen::Vector2d xy = frame.ToMap({fix.latitude_deg, fix.longitude_deg});
+    errors.push_back((xy - it->parent_from_child.translation().head<2>()).norm());
+  }
+  return errors;
 }
 
 std::string FractionName(double f) { return fmt::format("f{:03d}", static_cast<int>(std::lround(100 * f))); }
@@ -119,6 +139,7 @@ ScenarioResult RunScenario(const LoadedScenario& scenario, io::OutputDirectory& 
     });
     result.drive_m += r.distance_m;
     drives.push_back({name, chair.out});
+    result.drives.push_back({name, r.distance_m, GpsAloneErrors(chair.out, frame)});
   }
 
   // Every drive at every fraction and seed, `jobs` at a time; results in a fixed order.
@@ -208,6 +229,11 @@ std::string ScenarioTable(const LoadedScenario& scenario, const ScenarioResult& 
                      f.localization_failures, f.failures_flagged_lost, f.runs_without_failure, f.runs,
                      f.drive_s > 0 ? 100 * f.lost_while_accurate_s / f.drive_s : 0.0);
   t += "\nA failure: the position error above 0.5 m for 3 s or more (docs/localization.md).\n";
+  for (const DriveSummary& d : result.drives)
+    if (!d.gps_errors_m.empty())
+      t += fmt::format("GPS alone on {} ({:.0f} m, {} fixes): RMSE {:.2f} m, median {:.2f} m, p95 {:.2f} m, max {:.2f} m\n", d.name,
+                       d.distance_m, d.gps_errors_m.size(), RootMeanSquare(d.gps_errors_m), Median(d.gps_errors_m),
+                       Quantile(d.gps_errors_m, 0.95), *std::max_element(d.gps_errors_m.begin(), d.gps_errors_m.end()));
   return t;
 }
 
@@ -234,11 +260,21 @@ ordered_json ScenarioMetrics(const LoadedScenario& scenario, const ScenarioResul
                          {"failures_flagged_lost", f.failures_flagged_lost},
                          {"lost_while_accurate_s", Round(f.lost_while_accurate_s, 0.1)},
                          {"runs_without_failure", f.runs_without_failure}});
+  ordered_json drives = ordered_json::array();
+  for (const DriveSummary& d : result.drives) {
+    ordered_json j = {{"name", d.name}, {"distance_m", Round(d.distance_m, 0.1)}, {"gps_fixes", d.gps_errors_m.size()}};
+    if (!d.gps_errors_m.empty())
+      j["gps_alone"] = {{"rmse_m", Round(RootMeanSquare(d.gps_errors_m))}, {"median_m", Round(Median(d.gps_errors_m))},
+                        {"p95_m", Round(Quantile(d.gps_errors_m, 0.95))},
+                        {"max_m", Round(*std::max_element(d.gps_errors_m.begin(), d.gps_errors_m.end()))}};
+    drives.push_back(j);
+  }
   return {{"scenario", scenario.spec.name},
           {"file", scenario.file.string()},
           {"world", scenario.world_file.string()},
           {"map", result.map},
           {"drive_m", Round(result.drive_m, 0.1)},
+          {"drives", drives},
           {"wall_s", Round(result.wall_s, 0.1)},
           {"by_fraction", fractions},
           {"runs", runs}};

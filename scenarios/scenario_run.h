@@ -35,7 +35,15 @@ struct FractionSummary {
   double lost_while_accurate_s = 0, drive_s = 0;  // summed over the runs
 };
 
+// A chair drive, and its GPS alone against the truth (paper Fig. 2: what landmarks replace).
+struct DriveSummary {
+  std::string name;
+  double distance_m = 0;
+  std::vector<double> gps_errors_m;  // each valid fix's horizontal distance from the true base position
+};
+
 struct ScenarioResult {
+  std::vector<DriveSummary> drives;
   nlohmann::ordered_json map;  // the map's score against the world (pipeline) and its counts
   std::vector<ScenarioRun> runs;
   std::vector<FractionSummary> by_fraction;

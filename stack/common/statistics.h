@@ -20,4 +20,12 @@ inline double Quantile(std::vector<double> v, double q) {
 
 inline double Median(std::vector<double> v) { return Quantile(std::move(v), 0.5); }
 
+// sqrt(mean(v^2)); NaN for no samples.
+inline double RootMeanSquare(const std::vector<double>& v) {
+  if (v.empty()) return std::nan("");
+  double s = 0;
+  for (double x : v) s += x * x;
+  return std::sqrt(s / static_cast<double>(v.size()));
+}
+
 }  // namespace sws
