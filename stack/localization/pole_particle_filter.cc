@@ -82,16 +82,20 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   const double clutter_log_weight = -0.5 * config_.association_gate_chi2 - 0.5 * std::log((2.0 * M_PI * q_).determinant());
   std::vector<int> associated(particles_.size(), 0);
   std::vector<double> nis(particles_.size(), 0.0);
+  // Per particle, the landmark each usable observation went to (-1: none), for the health below.
+  std::vector<std::vector<int>> associations(particles_.size(), std::vector<int>(usable.size(), -1));
   for (size_t k = 0; k < particles_.size() && !usable.empty(); ++k) {
     Particle& p = particles_[k];
     const Rigid2d sensor = p.pose * base_from_sensor;
     nearby_.clear();
     map_.Query(sensor.translation(), config_.max_range_m + 1.0, &nearby_);
     std::shared_ptr<Overrides> owned;  // this particle's own copy, made at its first landmark update
-    for (const PoleMeasurement* z : usable) {
+    for (size_t i = 0; i < usable.size(); ++i) {
+      const PoleMeasurement* z = usable[i];
       PoleLikelihood best_like;
       PredictedPole best_prediction;
       const int best = Associate(p, sensor, *z, nearby_, &best_like, &best_prediction);
+      associations[k][i] = best;
       if (best < 0) {
         p.log_weight += clutter_log_weight;
         continue;
@@ -133,12 +137,9 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   map_.Query(sensor.translation(), config_.max_range_m + 1.0, &nearby_);
   std::vector<int> seen_landmarks;
   std::vector<const PoleMeasurement*> unexplained;
-  for (const PoleMeasurement* z : usable) {
-    PoleLikelihood like;
-    PredictedPole prediction;
-    const int j = Associate(best, sensor, *z, nearby_, &like, &prediction);
-    if (j >= 0) seen_landmarks.push_back(j);
-    else unexplained.push_back(z);
+  for (size_t i = 0; i < usable.size(); ++i) {
+    if (associations[top][i] >= 0) seen_landmarks.push_back(associations[top][i]);
+    else unexplained.push_back(usable[i]);
   }
   WindowEntry entry{health_.observations, health_.associated, {}, seen_landmarks, nis[top]};
   for (int j : nearby_) {
