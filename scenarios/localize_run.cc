@@ -307,11 +307,12 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
     RunChairLog(log, o, filter, start_pose, start_covariance, update, &r, progress);
   }
   if (r.trajectory.empty()) throw InputError(file + ": no observation could be localized (no servo readings or scans?)");
+  double ms_sum = 0;
+  for (double m : update_ms) ms_sum += m;
+  const double update_ms_mean = ms_sum / static_cast<double>(update_ms.size());
   if (truth.empty()) {
     // Nothing to score against: the run and its costs only.
-    double ms_sum = 0;
-    for (double m : update_ms) ms_sum += m;
-    r.metrics = {{"update_ms_mean", ms_sum / update_ms.size()}, {"update_ms_p99", Quantile(update_ms, 0.99)},
+    r.metrics = {{"update_ms_mean", update_ms_mean}, {"update_ms_p99", Quantile(update_ms, 0.99)},
                  {"updates", update_ms.size()},      {"map_landmarks", r.map_landmarks},
                  {"used_landmarks", r.used_landmarks}, {"landmark_fraction", o.landmark_fraction},
                  {"particles", o.config.filter.particles}, {"seed", o.seed}, {"ground_truth", false}};
@@ -364,9 +365,25 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
     Time t;
     double error;
   };
-  std::vector<Passing> passings;
+  // Each pole's closest approach, looking only at the poles in range of each true pose.
+  std::vector<localization::MapLandmark> pole_points(poles.size());
+  for (size_t i = 0; i < poles.size(); ++i) pole_points[i].mean << poles[i], 0.0;
+  const localization::LandmarkGrid pole_grid(std::move(pole_points));
+  std::vector<double> closest(poles.size(), 1e300);
+  std::vector<size_t> closest_at(poles.size(), 0);
   std::vector<int> near;
-  for (const Eigen::Vector2d& pole : poles) {
+  for (size_t k = 0; k < true_pose.size(); ++k) {
+    near.clear();
+    pole_grid.Query(true_pose[k].translation(), o.config.segmentation.max_range_m, &near);
+    for (int i : near) {
+      const double d = (true_pose[k].translation() - pole_grid[static_cast<size_t>(i)].mean.head<2>()).norm();
+      if (d < closest[static_cast<size_t>(i)]) closest[static_cast<size_t>(i)] = d, closest_at[static_cast<size_t>(i)] = k;
+    }
+  }
+  std::vector<Passing> passings;
+  for (size_t i = 0; i < pole_grid.size(); ++i) {
+    if (closest[i] > o.config.segmentation.max_range_m) continue;
+    const Eigen::Vector2d pole = pole_grid[i].mean.head<2>();
     near.clear();
     reference_grid.Query(pole, o.config.reference_match_radius_m, &near);
     int mapped = -1;
@@ -375,16 +392,10 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
                             (reference_grid[static_cast<size_t>(mapped)].mean.head<2>() - pole).norm())
         mapped = j;
     if (mapped < 0) continue;  // not in the map
-    double closest = 1e300;
-    size_t at = 0;
-    for (size_t k = 0; k < true_pose.size(); ++k) {
-      const double d = (true_pose[k].translation() - pole).norm();
-      if (d < closest) closest = d, at = k;
-    }
-    if (closest > o.config.segmentation.max_range_m) continue;
+    const size_t at = closest_at[i];
     const double estimated =
         (r.trajectory[at].map_from_base.translation() - reference_grid[static_cast<size_t>(mapped)].mean.head<2>()).norm();
-    passings.push_back({r.trajectory[at].stamp, std::abs(estimated - closest)});
+    passings.push_back({r.trajectory[at].stamp, std::abs(estimated - closest[i])});
   }
   std::sort(passings.begin(), passings.end(), [](const Passing& a, const Passing& b) { return a.t < b.t; });
   std::vector<double> one_d;
@@ -392,12 +403,7 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
   for (size_t i = 0; i < wanted; ++i) one_d.push_back(passings[i * passings.size() / wanted].error);
   r.one_d_errors_m = one_d;
 
-  double sq = 0, hsq = 0;
-  for (double e : errors) sq += e * e;
-  for (double h : heading) hsq += h * h;
-  double ms_sum = 0;
-  for (double m : update_ms) ms_sum += m;
-  r.metrics = {{"rmse_m", std::sqrt(sq / errors.size())},
+  r.metrics = {{"rmse_m", RootMeanSquare(errors)},
                {"median_1d_error_m", one_d.empty() ? 0.0 : Quantile(one_d, 0.5)},
                {"p95_1d_error_m", one_d.empty() ? 0.0 : Quantile(one_d, 0.95)},
                {"max_1d_error_m", one_d.empty() ? 0.0 : *std::max_element(one_d.begin(), one_d.end())},
@@ -405,14 +411,14 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
                {"median_error_m", Quantile(errors, 0.5)},
                {"p95_error_m", Quantile(errors, 0.95)},
                {"max_error_m", *std::max_element(errors.begin(), errors.end())},
-               {"heading_rmse_rad", std::sqrt(hsq / heading.size())},
+               {"heading_rmse_rad", RootMeanSquare(heading)},
                {"lost_events", lost_events},
                {"recoveries", r.trajectory.back().health.recoveries},
                {"localization_failures", failures},
                {"failures_flagged_lost", failures_flagged},
                {"lost_s", lost_s},
                {"lost_while_accurate_s", lost_accurate_s},
-               {"update_ms_mean", ms_sum / update_ms.size()},
+               {"update_ms_mean", update_ms_mean},
                {"update_ms_p99", Quantile(update_ms, 0.99)},
                {"updates", update_ms.size()},
                {"duration_s", (r.trajectory.back().stamp - r.trajectory.front().stamp).seconds()},
