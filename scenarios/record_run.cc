@@ -68,7 +68,8 @@ RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, 
   robot::SimBackend backend(world, robot, path.StartPose(), o.seed, o.simulation);
   backend.SetTap(&recorder);
   backend.SetQueueing(false);  // the recorder has every message; nothing reads the drivers
-  sim::RouteDriver driver(path, o.driver, RandomStream(o.seed, "route_driver"), &world, sim::DrivenRobotOf(robot.base));
+  sim::RouteDriver driver(path, o.driver, RandomStream(o.seed, "route_driver"), &world, sim::DrivenRobotOf(robot.base),
+                          &backend.simulation().pedestrians());
   const Duration control_period = Duration::Seconds(1.0 / o.control_rate_hz);
   sim::CollisionMonitor collisions(world, robot.base);
   RecordResult result;
@@ -84,7 +85,7 @@ RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, 
     backend.AdvanceTo(backend.Now() + control_period);
     const Eigen::Vector3d now = backend.simulation().MapFromBase().translation();
     result.distance_m += (now - last).norm();
-    collisions.Check(backend.simulation().MapFromBase(), backend.Now().seconds());
+    collisions.Check(backend.simulation().MapFromBase(), backend.Now().seconds(), backend.simulation().pedestrians());
     last = now;
     if (progress && ++ticks % 25 == 0) progress(driver.progress_m(), driver.total_m());
   }

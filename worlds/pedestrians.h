@@ -1,6 +1,6 @@
 // Pedestrians: standing ones (the paper's stationary false positives) and walking ones that move
 // along the sidewalks at 0.8-1.6 m/s, each a MuJoCo mocap body whose pose the simulator sets from
-// Pedestrian::PositionAt(t).
+// a PedestrianCrowd (the free walk Pedestrian::PositionAt(t), giving way to the robot).
 #pragma once
 
 #include "stack/common/random.h"

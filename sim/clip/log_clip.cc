@@ -11,6 +11,7 @@
 #include "robot/robot_spec.h"
 #include "sim/model/model_loader.h"
 #include "sim/render/offscreen_renderer.h"
+#include "sim/simulation/simulation.h"
 #include "sim/vehicle/robot_mjcf.h"
 #include "stack/common/error.h"
 #include "stack/io/swslog_reader.h"
@@ -104,6 +105,10 @@ ClipResult RenderClip(const ClipOptions& o, const std::function<void(double, dou
   FILE* pipe = popen(cmd.c_str(), "w");
   if (!pipe) throw InputError("cannot start ffmpeg (is it installed? scripts/setup.sh installs it)");
 
+  // The pedestrians as the simulation moved them: they gave way to the robot where the ground
+  // truth has it at each decision instant.
+  worlds::PedestrianCrowd crowd(world);
+  const auto robot_at = [&](double t_s) { return FootprintDiscOf(robot.base, PoseAt(truth, Time::FromSeconds(t_s))); };
   double yaw_smooth = truth.front().parent_from_child.Yaw();
   ClipResult result;
   for (int f = 0; f < frames; ++f) {
@@ -113,9 +118,10 @@ ClipResult RenderClip(const ClipOptions& o, const std::function<void(double, dou
     const Eigen::Quaterniond& q = pose.rotation();
     d->qpos[qadr + 0] = p.x(), d->qpos[qadr + 1] = p.y(), d->qpos[qadr + 2] = p.z();
     d->qpos[qadr + 3] = q.w(), d->qpos[qadr + 4] = q.x(), d->qpos[qadr + 5] = q.y(), d->qpos[qadr + 6] = q.z();
+    crowd.AdvanceTo(t.seconds(), robot_at);
     for (size_t k = 0; k < world.pedestrians.size(); ++k) {
-      const Eigen::Vector2d xy = world.pedestrians[k].PositionAt(t.seconds());
-      const double yaw = world.pedestrians[k].HeadingAt(t.seconds());
+      const Eigen::Vector2d xy = crowd.Position(k);
+      const double yaw = crowd.Heading(k);
       d->mocap_pos[3 * k] = xy.x(), d->mocap_pos[3 * k + 1] = xy.y(), d->mocap_pos[3 * k + 2] = world.SurfaceElevation(xy);
       d->mocap_quat[4 * k] = std::cos(yaw / 2), d->mocap_quat[4 * k + 3] = std::sin(yaw / 2);
       d->mocap_quat[4 * k + 1] = d->mocap_quat[4 * k + 2] = 0;

@@ -165,11 +165,12 @@ RouteDriver::RouteDriver(DrivePath path, const RouteDriverConfig& config, Random
                   DrivenRobot{half_width_m, half_width_m, half_width_m, 0.0, 0.0}) {}
 
 RouteDriver::RouteDriver(DrivePath path, const RouteDriverConfig& config, RandomStream random, const worlds::World* world,
-                         const DrivenRobot& robot)
+                         const DrivenRobot& robot, const worlds::PedestrianCrowd* pedestrians)
     : path_(std::move(path)),
       config_(config),
       random_(std::move(random)),
       world_(world),
+      pedestrians_(pedestrians),
       robot_(robot) {
   SWS_CHECK(path_.points.size() >= 2, "a drive path needs two points");
   SWS_CHECK(robot.front_m > -robot.rear_m && robot.half_width_m > 0, "a driven robot needs a footprint");
@@ -240,7 +241,10 @@ double RouteDriver::ClearOffset(const Eigen::Vector2d& xy, double t_s, double wa
     ahead.push_back({t.x() * rel.y() - t.y() * rel.x(), r, pedestrian, walking});
   };
   for (const worlds::FootprintCircle& o : obstacles_) consider(o.center, o.radius_m, false, false);
-  for (const worlds::Pedestrian& p : world_->pedestrians) consider(p.PositionAt(t_s), p.radius_m, true, p.walking);
+  for (size_t k = 0; k < world_->pedestrians.size(); ++k) {
+    const worlds::Pedestrian& p = world_->pedestrians[k];
+    consider(PedestrianAt(k, t_s), p.radius_m, true, p.walking);
+  }
   // Free space between the robot's side at offset d and what it passes.
   auto gap = [&](double d, const Ahead& a) { return std::abs(a.lateral - d) - robot_.half_width_m - a.radius; };
   auto blocked = [&](double d) {
@@ -269,13 +273,18 @@ double RouteDriver::ClearOffset(const Eigen::Vector2d& xy, double t_s, double wa
   return best;
 }
 
+Eigen::Vector2d RouteDriver::PedestrianAt(size_t k, double t_s) const {
+  return pedestrians_ ? pedestrians_->Position(k) : world_->pedestrians[k].PositionAt(t_s);
+}
+
 RouteDriver::Nearby RouteDriver::SceneryNear(const Eigen::Vector2d& xy, double t_s, double radius_m) const {
   Nearby near;
   for (const worlds::FootprintCircle& o : obstacles_) {
     if ((o.center - xy).norm() < radius_m + o.radius_m) near.circles.push_back(o);
   }
-  for (const worlds::Pedestrian& p : world_->pedestrians) {
-    const Eigen::Vector2d c = p.PositionAt(t_s);
+  for (size_t k = 0; k < world_->pedestrians.size(); ++k) {
+    const worlds::Pedestrian& p = world_->pedestrians[k];
+    const Eigen::Vector2d c = PedestrianAt(k, t_s);
     if (!p.walking && (c - xy).norm() < radius_m + p.radius_m) near.circles.push_back({c, p.radius_m, "pedestrian"});
   }
   for (const worlds::Building& b : world_->buildings) {

@@ -16,6 +16,7 @@
 #include "stack/common/rigid_transform.h"
 #include "stack/common/time.h"
 #include "stack/msgs/velocity_command.h"
+#include "worlds/pedestrian_crowd.h"
 #include "worlds/world.h"
 
 namespace sws::sim {
@@ -103,8 +104,10 @@ DrivePath DestinationPath(const worlds::World& world, const std::string& from, c
 // past the place.
 class RouteDriver {
  public:
+  // `pedestrians`, when given, is where the world's pedestrians are (the simulation's crowd, which
+  // gives way to the robot); without it they are where their free walk puts them.
   RouteDriver(DrivePath path, const RouteDriverConfig& config, RandomStream random, const worlds::World* world,
-              const DrivenRobot& robot);
+              const DrivenRobot& robot, const worlds::PedestrianCrowd* pedestrians = nullptr);
   // Knowing only the robot's half width (m): the footprint is taken as a square about the base
   // origin, so a long robot's nose goes unchecked; pass DrivenRobotOf(base) where the base is known.
   RouteDriver(DrivePath path, const RouteDriverConfig& config, RandomStream random, const worlds::World* world = nullptr,
@@ -128,6 +131,7 @@ class RouteDriver {
   // The sideways offset from the path that passes everything ahead with clearance, nearest
   // `wanted` and, less strongly, `current` (so a dodge holds its side); sets *wait when only a
   // pedestrian blocks every offset, and *walker when one of those is walking.
+  Eigen::Vector2d PedestrianAt(size_t k, double t_s) const;
   double ClearOffset(const Eigen::Vector2d& xy, double t_s, double wanted, double current, bool* wait, bool* walker) const;
   // What the footprint check looks at near the robot: circles (static scenery, standing pedestrians),
   // building footprints, and walls (fences, shop windows) as segments.
@@ -185,6 +189,7 @@ class RouteDriver {
   double level_s_ = 0.0;                // where the level was last raised
   int recoveries_ = 0;
   const worlds::World* world_ = nullptr;
+  const worlds::PedestrianCrowd* pedestrians_ = nullptr;
   DrivenRobot robot_;  // what the driver knows of the robot
   double room_ = 1e9;  // from the path to the sidewalk's edge on either side
   std::vector<worlds::FootprintCircle> obstacles_;  // static: poles, benches, bikes, thin posts

@@ -75,7 +75,7 @@ TEST(RouteDriver, SteersAroundAPoleStandingOnThePath) {
     while (driver.progress_m() < 25 && sim.time().seconds() < 60) {
       sim.SetCommand(driver.Command(sim.MapFromBase(), sim.time(), 0.02));
       for (int i = 0; i < 5; ++i) sim.Step();
-      monitor.Check(sim.MapFromBase(), sim.time().seconds());
+      monitor.Check(sim.MapFromBase(), sim.time().seconds(), sim.pedestrians());
     }
     int n = 0;
     for (const CollisionEvent& e : monitor.events()) n += e.object.rfind("pole " + std::to_string(post.id), 0) == 0;
@@ -113,13 +113,13 @@ TEST(RouteDriver, TheTrikeTakesCornersAfterADodgeUpright) {
   const robot::RobotSpec trike = robot::LoadRobotSpec(robot::RobotSpecPath("trike"));
   const DrivePath path = LoopPath(w, 1, false);
   Simulation sim(w, trike, path.StartPose());
-  RouteDriver driver(path, RouteDriverConfig{}, RandomStream(6, "driver"), &w, DrivenRobotOf(trike.base));
+  RouteDriver driver(path, RouteDriverConfig{}, RandomStream(6, "driver"), &w, DrivenRobotOf(trike.base), &sim.pedestrians());
   CollisionMonitor monitor(w, trike.base);
   double lowest_up = 1, worst = 0;
   while (!driver.done() && sim.time().seconds() < 600) {
     sim.SetCommand(driver.Command(sim.MapFromBase(), sim.time(), 0.02));
     for (int i = 0; i < 5; ++i) sim.Step();
-    monitor.Check(sim.MapFromBase(), sim.time().seconds());
+    monitor.Check(sim.MapFromBase(), sim.time().seconds(), sim.pedestrians());
     lowest_up = std::min(lowest_up, (sim.MapFromBase().rotation() * Eigen::Vector3d::UnitZ()).z());
     if (sim.time().seconds() > 3) worst = std::max(worst, driver.cross_track_m());
   }
@@ -157,13 +157,13 @@ TEST(RouteDriver, PassesAStandingPedestrianWhoBlocksEveryDodge) {
     const robot::RobotSpec robot = robot::LoadRobotSpec(robot::RobotSpecPath(robot_name));
     const DrivePath path = LoopPath(w, 1, false);
     Simulation sim(w, robot, path.StartPose());
-    RouteDriver driver(path, config, RandomStream(5, "driver"), &w, DrivenRobotOf(robot.base));
+    RouteDriver driver(path, config, RandomStream(5, "driver"), &w, DrivenRobotOf(robot.base), &sim.pedestrians());
     CollisionMonitor monitor(w, robot.base);
     Outcome o;
     while (driver.progress_m() < 25 && sim.time().seconds() < 120) {
       sim.SetCommand(driver.Command(sim.MapFromBase(), sim.time(), 0.02));
       for (int i = 0; i < 5; ++i) sim.Step();
-      monitor.Check(sim.MapFromBase(), sim.time().seconds());
+      monitor.Check(sim.MapFromBase(), sim.time().seconds(), sim.pedestrians());
       o.waited |= driver.waiting();
     }
     o.progress_m = driver.progress_m();

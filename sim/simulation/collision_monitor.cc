@@ -43,7 +43,7 @@ bool CollisionMonitor::Touches(const Rigid2d& map_from_base, const worlds::Align
   return true;
 }
 
-int CollisionMonitor::Check(const Rigid3d& map_from_base, double t) {
+int CollisionMonitor::Check(const Rigid3d& map_from_base, double t, const worlds::PedestrianCrowd& pedestrians) {
   const Rigid2d pose(map_from_base.translation().head<2>(), map_from_base.Yaw());
   const double reach = std::max({std::abs(x_min_), std::abs(x_max_), half_width_}) * 1.5 + 1.0;
   std::vector<std::string> now;
@@ -56,8 +56,9 @@ int CollisionMonitor::Check(const Rigid3d& map_from_base, double t) {
       now.push_back(fmt::format("building {}", i));
     }
   }
-  for (const worlds::Pedestrian& p : world_.pedestrians) {
-    const Eigen::Vector2d c = p.PositionAt(t);
+  for (size_t k = 0; k < world_.pedestrians.size(); ++k) {
+    const worlds::Pedestrian& p = world_.pedestrians[k];
+    const Eigen::Vector2d c = pedestrians.Position(k);
     if ((c - pose.translation()).norm() < reach + p.radius_m && Touches(pose, c, p.radius_m)) {
       now.push_back(fmt::format("pedestrian {}", p.id));
     }

@@ -9,6 +9,7 @@
 
 #include "robot/robot_spec.h"
 #include "stack/common/rigid_transform.h"
+#include "worlds/pedestrian_crowd.h"
 #include "worlds/world.h"
 
 namespace sws::sim {
@@ -22,9 +23,10 @@ class CollisionMonitor {
  public:
   CollisionMonitor(const worlds::World& world, const robot::BaseSpec& base);
 
-  // Checks the footprint at `map_from_base` at time t; records an event for every object newly in
-  // contact. Returns the number of objects in contact now.
-  int Check(const Rigid3d& map_from_base, double t_s);
+  // Checks the footprint at `map_from_base` at time t, with the pedestrians where `pedestrians`
+  // has them; records an event for every object newly in contact. Returns the number of objects in
+  // contact now.
+  int Check(const Rigid3d& map_from_base, double t_s, const worlds::PedestrianCrowd& pedestrians);
   const std::vector<CollisionEvent>& events() const { return events_; }
 
  private:

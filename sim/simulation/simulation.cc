@@ -21,7 +21,7 @@ int JointQpos(const mjModel* m, const char* name) {
 
 Simulation::Simulation(const worlds::World& world, const robot::RobotSpec& robot, const Rigid2d& start,
                        const SimulationConfig& config)
-    : world_(world), robot_(robot) {
+    : world_(world), robot_(robot), crowd_(world) {
   if (!world.bounds.contains(start.translation())) {
     throw InputError(fmt::format("start ({:.1f}, {:.1f}) is outside world '{}'", start.translation().x(),
                                  start.translation().y(), world.spec.name));
@@ -48,7 +48,7 @@ Simulation::Simulation(const worlds::World& world, const robot::RobotSpec& robot
 
   // Settle onto the wheels with zero command, then restart the clock and the wheel angles' origin
   // stays as it is (encoders count from wherever the wheels are).
-  MovePedestrians(0.0);
+  MovePedestrians();
   mj_forward(model_.get(), data_.get());
   const int settle_steps = static_cast<int>(std::lround(config.settle_s / config.timestep_s));
   for (int i = 0; i < settle_steps; ++i) {
@@ -58,12 +58,21 @@ Simulation::Simulation(const worlds::World& world, const robot::RobotSpec& robot
   data_->time = 0.0;
 }
 
-void Simulation::MovePedestrians(double t_s) {
+worlds::FootprintDisc FootprintDiscOf(const robot::BaseSpec& base, const Rigid3d& map_from_base) {
+  const double center_x = base.kinematics == "tricycle" ? base.wheelbase_m / 2 : 0.0;
+  const Eigen::Vector3d center = map_from_base * Eigen::Vector3d(center_x, 0, 0);
+  return {center.head<2>(), std::hypot(base.length_m / 2, base.width_m / 2)};
+}
+
+void Simulation::MovePedestrians() {
+  // The robot moves less than a centimetre per step, so the footprint now stands for the one at
+  // the decision instant (exactly so when the decision period is a multiple of the time step).
+  const worlds::FootprintDisc robot = FootprintDiscOf(robot_.base, MapFromBase());
+  crowd_.AdvanceTo(time().seconds(), [&](double) { return robot; });
   for (size_t k = 0; k < world_.pedestrians.size(); ++k) {
-    const worlds::Pedestrian& p = world_.pedestrians[k];
-    if (!p.walking) continue;
-    const Eigen::Vector2d xy = p.PositionAt(t_s);
-    const double yaw = p.HeadingAt(t_s);
+    if (!world_.pedestrians[k].walking) continue;
+    const Eigen::Vector2d xy = crowd_.Position(k);
+    const double yaw = crowd_.Heading(k);
     mjtNum* pos = data_->mocap_pos + 3 * (first_pedestrian_mocap_ + k);
     mjtNum* quat = data_->mocap_quat + 4 * (first_pedestrian_mocap_ + k);
     pos[0] = xy.x();
@@ -79,9 +88,9 @@ void Simulation::MovePedestrians(double t_s) {
 void Simulation::Step() {
   const double dt = model_->opt.timestep;
   ++step_count_;
-  MovePedestrians(time().seconds());
   control_->Apply(dt, data_.get());
   mj_step(model_.get(), data_.get());
+  MovePedestrians();  // from the pose at the new time, which the ground truth reports
 }
 
 Rigid3d Simulation::MapFromBase() const {

@@ -1,7 +1,8 @@
 // Simulation: a world and a robot in one MuJoCo model, stepped at a fixed time step. Each step
-// moves the pedestrians to their positions at that time, applies the motion control module's
-// wheel commands and advances the physics; everything is deterministic for a world, robot and
-// start pose (there is no randomness in the physics itself).
+// applies the motion control module's wheel commands, advances the physics, and moves the
+// pedestrians (a PedestrianCrowd that gives way to the robot) to their positions at the new time;
+// everything is deterministic for a world, robot and start pose (there is no randomness in the
+// physics itself).
 //
 // The model is built once and owned here (immutable after construction); the data is the
 // mutable state.
@@ -17,6 +18,7 @@
 #include "stack/common/rigid_transform.h"
 #include "stack/common/time.h"
 #include "stack/msgs/pose.h"
+#include "worlds/pedestrian_crowd.h"
 #include "worlds/world.h"
 
 namespace sws::sim {
@@ -31,6 +33,10 @@ struct SimulationConfig {
     a("settle_s", settle_s, {0.0, 10.0});
   }
 };
+
+// The circle about a base's footprint rectangle at `map_from_base` (a tricycle's origin is on its
+// rear axle, so the rectangle's centre is half a wheelbase ahead of it).
+worlds::FootprintDisc FootprintDiscOf(const robot::BaseSpec& base, const Rigid3d& map_from_base);
 
 class Simulation {
  public:
@@ -59,9 +65,12 @@ class Simulation {
   const worlds::World& world() const { return world_; }
   const robot::RobotSpec& robot() const { return robot_; }
   const MotionControl& motion_control() const { return *control_; }
+  // The pedestrians where they are now (what the physics, the sensors and a driver see).
+  const worlds::PedestrianCrowd& pedestrians() const { return crowd_; }
 
  private:
-  void MovePedestrians(double t_s);
+  // Advances the crowd to the current time and sets the pedestrians' mocap poses from it.
+  void MovePedestrians();
 
   const worlds::World& world_;
   robot::RobotSpec robot_;
@@ -76,6 +85,7 @@ class Simulation {
   int left_qpos_ = -1;
   int right_qpos_ = -1;
   int first_pedestrian_mocap_ = 0;
+  worlds::PedestrianCrowd crowd_;
 };
 
 }  // namespace sws::sim

@@ -89,6 +89,37 @@ TEST(Simulation, SameInputsGiveTheSameTrajectory) {
   EXPECT_EQ(run(), run());
 }
 
+TEST(Simulation, AWalkingPedestrianGoesAroundAChairStandingInItsWayInsteadOfPushingIt) {
+  const worlds::World w = World("lehigh_loop");
+  size_t k = 0;
+  while (!w.pedestrians[k].walking) ++k;
+  const worlds::Pedestrian& p = w.pedestrians[k];
+  // The chair parked across the person's path, 5 s of walking ahead of where it starts.
+  const Eigen::Vector2d on_path = p.PositionAt(5.0);
+  const Rigid2d parked(on_path, p.HeadingAt(5.0) + M_PI / 2);
+  Simulation sim(w, Robot("wheelchair"), parked);
+  CollisionMonitor monitor(w, sim.robot().base);
+  double closest = 1e9;
+  const int steps = static_cast<int>(20.0 / sim.timestep().seconds());
+  for (int i = 0; i < steps; ++i) {
+    sim.Step();
+    monitor.Check(sim.MapFromBase(), sim.time().seconds(), sim.pedestrians());
+    closest = std::min(closest, (sim.pedestrians().Position(k) - on_path).norm());
+  }
+  EXPECT_TRUE(monitor.events().empty()) << monitor.events().front().object << " at " << monitor.events().front().time_s << " s";
+  // The chair stays where it would have stood had nobody walked by (a parked chair creeps a few
+  // millimetres a second on a grade; a push moves it metres).
+  worlds::World empty = w;
+  empty.pedestrians[k].path = {Eigen::Vector2d(1e4, 1e4)};
+  Simulation alone(empty, Robot("wheelchair"), parked);
+  for (int i = 0; i < steps; ++i) alone.Step();
+  EXPECT_LT((sim.MapFromBase().translation() - alone.MapFromBase().translation()).norm(), 0.005);
+  // It came up to the chair, waited while stepping aside, and walked on.
+  EXPECT_LT(closest, 2.0);
+  EXPECT_GT(sim.pedestrians().WaitedS(k), 0.3);
+  EXPECT_GT((sim.pedestrians().Position(k) - on_path).norm(), 5.0);
+}
+
 TEST(Simulation, StartOutsideTheWorldIsAnInputError) {
   const worlds::World w = World("tiny");
   EXPECT_THROW(Simulation(w, Robot("wheelchair"), Rigid2d(1e4, 0, 0)), InputError);
@@ -98,27 +129,29 @@ TEST(CollisionMonitor, CountsContactsWithPolesBuildingsAndPedestriansOnce) {
   const worlds::World w = World("tiny");
   const robot::RobotSpec chair = Robot("wheelchair");
   CollisionMonitor monitor(w, chair.base);
+  worlds::PedestrianCrowd crowd(w);
   // On the loop, clear of everything: no contact.
   const Rigid2d clear = LoopStart(w, 3.0);
-  EXPECT_EQ(monitor.Check(Rigid3d::FromTranslation({clear.translation().x(), clear.translation().y(), 0}), 0.0), 0)
+  EXPECT_EQ(monitor.Check(Rigid3d::FromTranslation({clear.translation().x(), clear.translation().y(), 0}), 0.0, crowd), 0)
       << (monitor.events().empty() ? "" : monitor.events().front().object);
   // Standing on a pole: one contact, counted once however long it lasts.
   const worlds::Pole& pole = w.poles.front();
   const Rigid3d on_pole = Rigid3d::FromTranslation({pole.position.x() + 0.3, pole.position.y(), 0});
-  EXPECT_GE(monitor.Check(on_pole, 1.0), 1);
-  monitor.Check(on_pole, 1.1);
+  EXPECT_GE(monitor.Check(on_pole, 1.0, crowd), 1);
+  monitor.Check(on_pole, 1.1, crowd);
   ASSERT_EQ(monitor.events().size(), 1u);
   EXPECT_EQ(monitor.events()[0].object.rfind("pole 0", 0), 0u) << monitor.events()[0].object;
   // Inside a building.
   const Eigen::Vector2d b = w.buildings.front().footprint.center();
-  EXPECT_GE(monitor.Check(Rigid3d::FromTranslation({b.x(), b.y(), 0}), 2.0), 1);
+  EXPECT_GE(monitor.Check(Rigid3d::FromTranslation({b.x(), b.y(), 0}), 2.0, crowd), 1);
   EXPECT_EQ(monitor.events().back().object, "building 0");
-  // A walking pedestrian, where it is at t.
-  for (const worlds::Pedestrian& p : w.pedestrians) {
-    if (!p.walking) continue;
-    const Eigen::Vector2d at = p.PositionAt(50.0);
-    monitor.Check(Rigid3d::FromTranslation({at.x(), at.y(), 0}), 50.0);
-    EXPECT_EQ(monitor.events().back().object, "pedestrian " + std::to_string(p.id));
+  // A walking pedestrian, where the crowd has it at t.
+  crowd.AdvanceTo(50.0, [](double) { return worlds::FootprintDisc{{1e6, 1e6}, 0.65}; });
+  for (size_t k = 0; k < w.pedestrians.size(); ++k) {
+    if (!w.pedestrians[k].walking) continue;
+    const Eigen::Vector2d at = crowd.Position(k);
+    monitor.Check(Rigid3d::FromTranslation({at.x(), at.y(), 0}), 50.0, crowd);
+    EXPECT_EQ(monitor.events().back().object, "pedestrian " + std::to_string(w.pedestrians[k].id));
     break;
   }
 }
