@@ -22,7 +22,8 @@ nlohmann::ordered_json RecordResult::ToJson() const {
 
 RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, double)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
-  const worlds::World world = worlds::LoadAndGenerateWorld(o.world_file);
+  const worlds::World world =
+      o.world_spec ? worlds::GenerateWorld(*o.world_spec, o.world_spec->seed) : worlds::LoadAndGenerateWorld(o.world_file);
   const worlds::WorldSpec& spec = world.spec;
   robot::RobotSpec robot = robot::LoadRobotSpec(robot::RobotSpecPath(o.robot));
   for (const std::string& off : o.sensors_off) {

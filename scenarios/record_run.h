@@ -5,16 +5,19 @@
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sim/driving/route_driver.h"
 #include "sim/simulation/simulation.h"
+#include "worlds/world_spec.h"
 
 namespace sws::scenarios {
 
 struct RecordOptions {
   std::filesystem::path world_file;
+  std::optional<worlds::WorldSpec> world_spec;  // when set, the world instead of world_file's (named in messages)
   std::string robot = "wheelchair";  // name or robot YAML path
   std::string route = "loop";        // "loop" or "A:B" (destination numbers or names)
   int laps = 1;

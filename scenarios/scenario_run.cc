@@ -120,11 +120,24 @@ ScenarioResult RunScenario(const LoadedScenario& scenario, io::OutputDirectory& 
     out.Add("map/landmarks_with_false.geojson", mapping::LandmarkMapGeoJson(frame, map, "landmark_map_v2").dump(1) + "\n");
   }
 
-  // The chair's drives.
+  // The chair's drives, in the world as changed since the map was made.
+  std::optional<worlds::WorldSpec> drive_world;
+  if (s.drive.world_changes.Any()) {
+    drive_world = s.drive.world_changes.AppliedTo(world_spec);
+    worlds::World changed;
+    try {
+      changed = worlds::GenerateWorld(*drive_world, drive_world->seed);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: drive.world_changes: {}", scenario.file.string(), e.what()));
+    }
+    out.Add("world_driven/landmarks.geojson", worlds::LandmarksGeoJson(changed).dump(1) + "\n");
+    out.Add("world_driven/world.json", worlds::WorldSummary(changed).dump(2) + "\n");
+  }
   std::vector<std::pair<std::string, std::filesystem::path>> drives;
   for (size_t i = 0; i < s.drive.directions.size(); ++i) {
     RecordOptions chair;
     chair.world_file = scenario.world_file;
+    chair.world_spec = drive_world;
     chair.robot = s.drive.robot;
     chair.route = s.drive.route;
     chair.laps = s.drive.laps;

@@ -7,6 +7,14 @@
 
 namespace sws::scenarios {
 
+worlds::WorldSpec ScenarioWorldChanges::AppliedTo(worlds::WorldSpec spec) const {
+  if (bagged_meters >= 0) spec.scene.bagged_meters = bagged_meters;
+  if (standing_pedestrians >= 0) spec.pedestrians.standing = standing_pedestrians;
+  if (walking_pedestrians >= 0) spec.pedestrians.walking = walking_pedestrians;
+  spec.changes = trees;
+  return spec;
+}
+
 LoadedScenario LoadScenario(const std::filesystem::path& file) {
   LoadedScenario s;
   s.file = file;

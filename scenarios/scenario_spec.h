@@ -11,6 +11,7 @@
 
 #include "scenarios/localize_run.h"
 #include "stack/common/config.h"
+#include "worlds/world_spec.h"
 
 namespace sws::scenarios {
 
@@ -25,6 +26,27 @@ struct ScenarioMapSpec {
   }
 };
 
+// The world the chair drives in, changed from the one the map was made in (the map is not):
+// parking meters bagged, pedestrians added, trees cut down, planted or swapped (paper sections
+// 6.3 and 7). -1 keeps the world file's value.
+struct ScenarioWorldChanges {
+  int bagged_meters = -1;
+  int standing_pedestrians = -1;
+  int walking_pedestrians = -1;
+  worlds::WorldChangesSpec trees;
+
+  template <class A>
+  void Visit(A& a) {
+    a("bagged_meters", bagged_meters, {-1, 10000});
+    a("standing_pedestrians", standing_pedestrians, {-1, 100000});
+    a("walking_pedestrians", walking_pedestrians, {-1, 100000});
+    trees.Visit(a);
+  }
+  bool Any() const { return bagged_meters >= 0 || standing_pedestrians >= 0 || walking_pedestrians >= 0 || trees.Any(); }
+  // `spec` with these changes.
+  worlds::WorldSpec AppliedTo(worlds::WorldSpec spec) const;
+};
+
 struct ScenarioDriveSpec {
   std::string robot = "wheelchair";
   std::string route = "loop";                        // loop, or A:B between destinations
@@ -33,6 +55,7 @@ struct ScenarioDriveSpec {
   uint64_t seed = 1;                                 // of the first drive; each further drive adds one
   // Sensors the localization does not use, not simulated (saves time and disk).
   std::vector<std::string> sensors_off = {"tof_left", "tof_right"};
+  ScenarioWorldChanges world_changes;
 
   template <class A>
   void Visit(A& a) {
@@ -42,6 +65,7 @@ struct ScenarioDriveSpec {
     a("directions", directions, OneOf{{"forward", "reverse"}});
     a("seed", seed);
     a("sensors_off", sensors_off);
+    a("world_changes", world_changes);
   }
 };
 

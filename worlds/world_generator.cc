@@ -7,6 +7,7 @@
 #include "worlds/route_network.h"
 #include "worlds/street_furniture.h"
 #include "worlds/street_layout.h"
+#include "worlds/world_changes.h"
 
 namespace sws::worlds {
 
@@ -29,6 +30,8 @@ World GenerateWorld(const WorldSpec& spec, uint64_t seed) {
   PlaceStreetFurniture(world, furniture);
   RandomStream pedestrians = root.Derive("pedestrians");
   PlacePedestrians(world, pedestrians);
+  RandomStream changes = root.Derive("changes");
+  ApplyWorldChanges(world, changes);
   BuildRouteNetwork(world);
   return world;
 }

@@ -10,6 +10,7 @@
 
 #include "stack/common/config.h"
 #include "stack/common/map_frame.h"
+#include "worlds/world_changes.h"
 
 namespace sws::worlds {
 
@@ -232,6 +233,7 @@ struct WorldSpec {
   std::vector<DestinationSpec> destinations;
   std::vector<ClosureSpec> closures;
   RouteSpec route;
+  WorldChangesSpec changes;  // what changed since the map was made (world_changes.h)
 
   template <class A>
   void Visit(A& a) {
@@ -248,6 +250,7 @@ struct WorldSpec {
     a("destinations", destinations);
     a("closures", closures);
     a("route", route);
+    a("changes", changes);
   }
 };
 

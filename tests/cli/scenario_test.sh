@@ -33,6 +33,21 @@ timing='"(wall_s|update_ms_mean|update_ms_p99)"'
 cmp -s <(grep -vE "$timing" "$tmp/run1/metrics.json") <(grep -vE "$timing" "$tmp/run2/metrics.json") ||
   fail "same scenario and seeds, different metrics"
 
+# The chair drives a world changed since the map was made: two trees cut, one planted, the meter
+# unbagged; the changed world's poles are written beside the mapped one's.
+cat >"$tmp/changed.yaml" <<'YAML'
+name: changed
+world: tiny
+map: {source: ground_truth}
+drive: {route: "1:2", seed: 3, world_changes: {removed_trees: 2, planted_trees: 1, bagged_meters: 0}}
+YAML
+"$sws" run "$tmp/changed.yaml" --out "$tmp/changed" >"$tmp/changed.txt" 2>&1 || fail "changed world: $(cat "$tmp/changed.txt")"
+count() { grep -o '"type": *"Feature"' "$1" | wc -l; }
+mapped=$(count "$tmp/changed/world/landmarks.geojson") driven=$(count "$tmp/changed/world_driven/landmarks.geojson")
+[ "$driven" -eq $((mapped - 1)) ] || fail "changed world: $driven poles driven, expected $mapped - 2 + 1"
+grep -q '"bagged": *true' "$tmp/changed/world/landmarks.geojson" || fail "the mapped world should have its bagged meter"
+grep -q '"bagged": *true' "$tmp/changed/world_driven/landmarks.geojson" && fail "the driven world's meter should be unbagged"
+
 bad() {  # name, pattern, yaml
   printf '%s\n' "$3" >"$tmp/bad.yaml"
   expect_error "$1" "$tmp/bad_out" "$2" run "$tmp/bad.yaml" --out "$tmp/bad_out"
@@ -41,6 +56,7 @@ bad "unknown key" "bad.yaml:3:.*unknown key 'localization.fractions'" $'name: b\
 bad "unknown world" "world: 'atlantis' is neither a shipped world" $'name: b\nworld: atlantis'
 bad "fraction above 1" "bad.yaml:3:.*landmark_fractions\\[1\\].*out of range" $'name: b\nworld: tiny\nlocalization: {landmark_fractions: [0.5, 1.5]}'
 bad "unknown direction" "directions\\[0\\].*sideways" $'name: b\nworld: tiny\ndrive: {directions: [sideways]}'
+bad "too many trees cut" "bad.yaml: drive.world_changes: removed_trees + swapped_trees: 999" $'name: b\nworld: tiny\nmap: {source: ground_truth}\ndrive: {world_changes: {removed_trees: 999}}'
 bad "missing name" "missing required key 'name'" $'world: tiny'
 expect_error "missing file" "$tmp/bad_out" "no_such.yaml" run "$tmp/no_such.yaml" --out "$tmp/bad_out"
 
