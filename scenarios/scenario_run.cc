@@ -53,20 +53,24 @@ mapping::GroundTruth TruthOf(const worlds::World& world) {
 
 // Each valid GPS fix of a drive against the true base position at its time (the chair's antenna
 // is above its base).
-std::vector<double> GpsAloneErrors(const std::filesystem::path& log_file, const MapFrame& frame) {
+// The drive's true path and its GPS alone against it (paper Fig. 2).
+void ScoreGpsAlone(const std::filesystem::path& log_file, const MapFrame& frame, DriveSummary* drive) {
   const io::LogReader log(log_file);
-  if (!log.FindStream("gps") || !log.FindStream("ground_truth")) return {};
+  if (!log.FindStream("gps") || !log.FindStream("ground_truth")) return;
   const std::vector<msgs::PoseStamped> truth = log.Read<msgs::PoseStamped>("ground_truth");
-  std::vector<double> errors;
+  for (const msgs::PoseStamped& p : truth) {
+    const Eigen::Vector2d xy = p.parent_from_child.translation().head<2>();
+    if (drive->truth_xy.empty() || (xy - drive->truth_xy.back()).norm() >= 0.5) drive->truth_xy.push_back(xy);
+  }
   for (const msgs::GpsFix& fix : log.Read<msgs::GpsFix>("gps")) {
     if (!fix.valid) continue;
     const auto it = std::lower_bound(truth.begin(), truth.end(), fix.stamp,
                                      [](const msgs::PoseStamped& p, Time t) { return p.stamp < t; });
     if (it == truth.end()) continue;
     const Eigen::Vector2d xy = frame.ToMap({fix.latitude_deg, fix.longitude_deg});
-    errors.push_back((xy - it->parent_from_child.translation().head<2>()).norm());
+    drive->gps_xy.push_back(xy);
+    drive->gps_errors_m.push_back((xy - it->parent_from_child.translation().head<2>()).norm());
   }
-  return errors;
 }
 
 std::string FractionName(double f) { return fmt::format("f{:03d}", static_cast<int>(std::lround(100 * f))); }
@@ -152,13 +156,14 @@ ScenarioResult RunScenario(const LoadedScenario& scenario, io::OutputDirectory& 
     });
     result.drive_m += r.distance_m;
     drives.push_back({name, chair.out});
-    result.drives.push_back({name, r.distance_m, GpsAloneErrors(chair.out, frame)});
+    result.drives.push_back({name, r.distance_m, {}, {}, {}});
+    ScoreGpsAlone(chair.out, frame, &result.drives.back());
   }
 
   // Every drive at every fraction and seed, `jobs` at a time; results in a fixed order.
   for (const auto& [name, file] : drives)
     for (double f : s.localization.landmark_fractions)
-      for (uint64_t seed : s.localization.seeds) result.runs.push_back({name, f, seed, {}, {}});
+      for (uint64_t seed : s.localization.seeds) result.runs.push_back({name, f, seed, {}, {}, {}});
   std::vector<std::string> tums(result.runs.size()), healths(result.runs.size());
   std::atomic<size_t> next{0}, done{0};
   std::mutex mutex;
@@ -178,6 +183,7 @@ ScenarioResult RunScenario(const LoadedScenario& scenario, io::OutputDirectory& 
         const LocalizeResult r = LocalizeRun(o);
         run.metrics = r.metrics;
         run.one_d_errors_m = r.one_d_errors_m;
+        for (const LocalizedPose& p : r.trajectory) run.estimate_xy.push_back(p.map_from_base.translation());
         tums[k] = TrajectoryTum(r.trajectory);
         healths[k] = HealthCsv(r.trajectory);
       } catch (...) {

@@ -5,6 +5,7 @@
 // reference landmarks pooled over runs, position errors, lost events and localization failures.
 #pragma once
 
+#include <Eigen/Core>
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -22,6 +23,7 @@ struct ScenarioRun {
   uint64_t seed = 1;
   nlohmann::ordered_json metrics;  // LocalizeRun's
   std::vector<double> one_d_errors_m;
+  std::vector<Eigen::Vector2d> estimate_xy;  // the localized base position at each update (map frame, m)
 };
 
 struct FractionSummary {
@@ -40,6 +42,8 @@ struct DriveSummary {
   std::string name;
   double distance_m = 0;
   std::vector<double> gps_errors_m;  // each valid fix's horizontal distance from the true base position
+  std::vector<Eigen::Vector2d> truth_xy;  // the true base path, every 0.5 m (map frame)
+  std::vector<Eigen::Vector2d> gps_xy;    // the valid fixes (map frame)
 };
 
 struct ScenarioResult {

@@ -12,6 +12,8 @@
 #include "apps/sws/progress_bar.h"
 #include "scenarios/scenario_run.h"
 #include "sim/render/box_plot.h"
+#include "sim/render/trajectory_plot.h"
+#include "stack/common/statistics.h"
 #include "stack/io/output_files.h"
 
 namespace sws::app {
@@ -67,12 +69,27 @@ void Run(const RunCommandOptions& o) {
   style.y_label = "1D error (m)";
   style.reference_label = "target median";
   sim::WriteBoxPlotPng(series, style, out.StagePath("one_d_error_boxplot.png"));
+  // Each drive seen from above: the true path, its GPS alone and the first localization of it (Fig. 2).
+  for (const scenarios::DriveSummary& d : r.drives) {
+    const auto run = std::find_if(r.runs.begin(), r.runs.end(), [&](const scenarios::ScenarioRun& x) { return x.drive == d.name; });
+    if (d.truth_xy.empty() || run == r.runs.end()) continue;
+    std::vector<sim::PlotTrack> tracks;
+    tracks.push_back({"true path", d.truth_xy, {35, 35, 35}, false});
+    if (!d.gps_xy.empty())
+      tracks.push_back({fmt::format("GPS alone (RMSE {:.2f} m)", RootMeanSquare(d.gps_errors_m)), d.gps_xy, {214, 39, 40}, true});
+    tracks.push_back({fmt::format("localized, {:.0f} % of the landmarks, seed {} (RMSE {:.2f} m)", 100 * run->landmark_fraction,
+                                  run->seed, run->metrics.value("rmse_m", 0.0)),
+                      run->estimate_xy, {31, 119, 180}, false});
+    sim::TrajectoryPlotStyle plot;
+    plot.title = fmt::format("{}: {} ({:.0f} m)", scenario.spec.name, d.name, d.distance_m);
+    sim::WriteTrajectoryPlotPng(tracks, plot, out.StagePath("drives/" + d.name + ".png"));
+  }
   out.Add("metrics.json", scenarios::ScenarioMetrics(scenario, r).dump(2) + "\n");
   out.Add("table.md", table);
   out.Commit();
   std::printf("%s\n", table.c_str());
   std::printf("paper (section 6.2, Fig. 16): sub-decimeter 1D error with 50 %% of the landmarks; 10 loops without a failure\n");
-  std::printf("-> %s/ (metrics.json, table.md, one_d_error_boxplot.png, map/, drives/, runs/) in %.0f s\n", o.out_dir.c_str(),
+  std::printf("-> %s/ (metrics.json, table.md, one_d_error_boxplot.png, map/, drives/ with a picture of each, runs/) in %.0f s\n", o.out_dir.c_str(),
               r.wall_s);
 }
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "sim/render/bitmap_font.h"
+#include "sim/render/plot_axis.h"
 
 namespace sws::sim {
 namespace {
@@ -95,39 +96,11 @@ void ChooseAxis(const std::vector<BoxPlotSeries>& series, const BoxPlotStyle& st
       hi = lo + std::max(std::abs(lo), 1.0);
     }
   }
-  const double tolerance = 1e-9;
-  for (int exponent = static_cast<int>(std::floor(std::log10(hi - lo))) - 2;; ++exponent) {
-    for (const double mantissa : {1.0, 2.0, 2.5, 5.0}) {
-      const double step = mantissa * std::pow(10.0, exponent);
-      const double axis_lo = style.y_min ? lo : std::floor(lo / step + tolerance) * step;
-      const double axis_hi = style.y_max ? hi : std::ceil(hi / step - tolerance) * step;
-      const double first = std::ceil(axis_lo / step - tolerance);
-      const double last = std::floor(axis_hi / step + tolerance);
-      if (last - first + 1 > kMaxTicks) continue;
-      layout.y_min = axis_lo;
-      layout.y_max = axis_hi;
-      layout.y_step = step;
-      layout.y_ticks.clear();
-      for (double k = first; k <= last; ++k) layout.y_ticks.push_back(k * step);
-      return;
-    }
-  }
-}
-
-// Decimals needed to print multiples of `step` exactly (0.25 -> 2, 5 -> 0).
-int DecimalsFor(double step) {
-  int decimals = 0;
-  for (double scaled = step; decimals < 12; scaled *= 10.0, ++decimals) {
-    if (std::abs(scaled - std::round(scaled)) <= 1e-6 * scaled) break;
-  }
-  return decimals;
-}
-
-// `value` with `decimals` decimals, never "-0".
-std::string FormatValue(double value, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value == 0.0 ? 0.0 : value);
-  return text;
+  const PlotAxis axis = NiceAxis(lo, hi, kMaxTicks, style.y_min.has_value(), style.y_max.has_value());
+  layout.y_min = axis.lo;
+  layout.y_max = axis.hi;
+  layout.y_step = axis.step;
+  layout.y_ticks = axis.ticks;
 }
 
 int Row(const BoxPlotLayout& layout, double value) {

@@ -16,11 +16,13 @@ drive: {route: "1:2", seed: 3}
 localization: {landmark_fractions: [1.0, 0.5], seeds: [1, 2]}
 YAML
 "$sws" run "$tmp/small.yaml" --out "$tmp/run1" >"$tmp/run1.txt" 2>&1 || fail "run: $(cat "$tmp/run1.txt")"
-for f in metrics.json table.md one_d_error_boxplot.png world/landmarks.geojson drives/drive_1_forward.swslog \
+for f in metrics.json table.md one_d_error_boxplot.png world/landmarks.geojson drives/drive_1_forward.swslog drives/drive_1_forward.png \
          runs/drive_1_forward_f100_s1/trajectory.tum runs/drive_1_forward_f050_s2/health.csv; do
   test -s "$tmp/run1/$f" || fail "no $f"
 done
-head -c 8 "$tmp/run1/one_d_error_boxplot.png" | od -An -c | grep -q "P   N   G" || fail "the box plot is not a PNG"
+for png in one_d_error_boxplot.png drives/drive_1_forward.png; do
+  head -c 8 "$tmp/run1/$png" | od -An -c | grep -q "P   N   G" || fail "$png is not a PNG"
+done
 grep -q "| 100 % | 2 |" "$tmp/run1/table.md" || fail "table lacks the 100 % row: $(cat "$tmp/run1/table.md")"
 grep -q "| 50 % | 2 |" "$tmp/run1/table.md" || fail "table lacks the 50 % row"
 grep -q "| 100 % | 2 |" "$tmp/run1.txt" || fail "the table is not printed"
