@@ -13,6 +13,7 @@ PoleParticleFilter::PoleParticleFilter(const LandmarkGrid& map, const PolePartic
   q_ = Eigen::Vector3d(config.range_sigma_m * config.range_sigma_m, config.bearing_sigma_rad * config.bearing_sigma_rad,
                        config.signature_sigma_m * config.signature_sigma_m)
            .asDiagonal();
+  clutter_log_weight_ = -0.5 * config.association_gate_chi2 - 0.5 * std::log((2.0 * M_PI * q_).determinant());
 }
 
 void PoleParticleFilter::Initialize(const Rigid2d& pose, const Eigen::Matrix3d& covariance) {
@@ -26,12 +27,18 @@ void PoleParticleFilter::Initialize(const Rigid2d& pose, const Eigen::Matrix3d& 
   }
   window_.clear();
   health_ = {};
+  miss_streak_ = 0;
+  odometry_ = Rigid2d();
+  since_fix_.clear();
+  since_fix_m_ = 0.0;
 }
 
 void PoleParticleFilter::Predict(double v_mps, double omega_radps, double dt_s, bool slipping) {
   if (slipping && !slipping_)
     for (Particle& p : particles_) p.slip_ratio = random_.Uniform(-1.0, 1.0) * config_.motion.max_slip_ratio;
   slipping_ = slipping;
+  odometry_ = DriveArc(odometry_, v_mps, omega_radps, dt_s);
+  since_fix_m_ += std::abs(v_mps * dt_s);
   for (Particle& p : particles_)
     p.pose = motion_.Sample(p.pose, v_mps * (slipping ? 1.0 - p.slip_ratio : 1.0), omega_radps, dt_s, random_);
 }
@@ -78,8 +85,6 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   // An update without observations leaves the weights alone but still enters the health window,
   // so that old evidence ages out while the chair passes a stretch with no pole.
 
-  // What an observation the map does not explain is worth: Eq. 20 at the gate for Q alone.
-  const double clutter_log_weight = -0.5 * config_.association_gate_chi2 - 0.5 * std::log((2.0 * M_PI * q_).determinant());
   std::vector<int> associated(particles_.size(), 0);
   std::vector<double> nis(particles_.size(), 0.0);
   // Per particle, the landmark each usable observation went to (-1: none), for the health below.
@@ -97,7 +102,7 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
       const int best = Associate(p, sensor, *z, nearby_, &best_like, &best_prediction);
       associations[k][i] = best;
       if (best < 0) {
-        p.log_weight += clutter_log_weight;
+        p.log_weight += clutter_log_weight_;
         continue;
       }
       p.log_weight += std::log(std::max(best_like.weight, 1e-300));
@@ -150,10 +155,12 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   health_.expected = expected;
   std::vector<std::pair<const PoleMeasurement*, int>> near_misses;
   std::vector<int> near;
+  const double recovery_radius = std::min(config_.recovery_radius_max_m,
+                                          config_.recovery_radius_m + config_.recovery_radius_growth * since_fix_m_);
   for (const PoleMeasurement* z : unexplained) {
     const Eigen::Vector2d at = sensor * Eigen::Vector2d((*z)(0) * std::cos((*z)(1)), (*z)(0) * std::sin((*z)(1)));
     near.clear();
-    map_.Query(at, config_.recovery_radius_m, &near);
+    map_.Query(at, recovery_radius, &near);
     for (int j : near) {
       const LandmarkState l = StateOf(best, j);
       const bool same_signature = std::abs((*z)(2) - l.mean(2)) <= 3.0 * std::sqrt(q_(2, 2) + l.covariance(2, 2));
@@ -189,11 +196,22 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   const bool unseen_map = expected_sum >= config_.lost_min_expected && health_.seen_fraction < config_.lost_min_seen;
   health_.lost = unexplained_observations && unseen_map;
 
+  if (health_.associated > 0 && !health_.lost) {
+    since_fix_.clear();
+    since_fix_m_ = 0.0;
+  } else if (!usable.empty()) {
+    Scan scan{odometry_, base_from_sensor, {}};
+    for (const PoleMeasurement* z : usable) scan.observations.push_back(*z);
+    since_fix_.push_back(std::move(scan));
+    while (static_cast<int>(since_fix_.size()) > config_.recovery_memory) since_fix_.pop_front();
+  }
+  const bool stuck = miss_streak_ >= config_.recovery_after_updates || health_.lost;
   const bool map_unseen_for_recovery = unseen_map && expected_sum >= config_.recovery_min_expected;
-  if (miss_streak_ >= config_.recovery_after_updates && map_unseen_for_recovery && !near_misses.empty() &&
-      config_.recovery_fraction > 0.0) {
-    Reanchor(near_misses, base_from_sensor);
+  if (stuck && map_unseen_for_recovery && !near_misses.empty() && config_.recovery_fraction > 0.0 &&
+      Reanchor(near_misses, base_from_sensor)) {
     miss_streak_ = 0;
+    since_fix_.clear();
+    since_fix_m_ = 0.0;
     ++health_.recoveries;
   }
   if (!usable.empty() &&
@@ -204,31 +222,82 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   return health_;
 }
 
-void PoleParticleFilter::Reanchor(const std::vector<std::pair<const PoleMeasurement*, int>>& near_misses,
+PoleParticleFilter::Explanation PoleParticleFilter::Explain(const Particle& owner, const Rigid2d& now) const {
+  std::vector<int> explained, expected, nearby;
+  Particle probe = owner;
+  Explanation out;
+  for (const Scan& scan : since_fix_) {
+    probe.pose = now * (odometry_.inverse() * scan.odometry);
+    const Rigid2d sensor = probe.pose * scan.base_from_sensor;
+    nearby.clear();
+    map_.Query(sensor.translation(), config_.max_range_m + 1.0, &nearby);
+    for (int j : nearby) {
+      const PredictedPole p = PredictPole(sensor, StateOf(owner, j).mean);
+      if (p.z(0) <= config_.expected_range_m && std::abs(p.z(1)) <= config_.field_of_view_rad / 2) expected.push_back(j);
+    }
+    for (const PoleMeasurement& z : scan.observations) {
+      PoleLikelihood like;
+      PredictedPole prediction;
+      const int j = Associate(probe, sensor, z, nearby, &like, &prediction);
+      if (j >= 0) explained.push_back(j);
+      out.log_weight += j >= 0 ? std::log(std::max(like.weight, 1e-300)) : clutter_log_weight_;
+    }
+  }
+  for (std::vector<int>* ids : {&explained, &expected}) {
+    std::sort(ids->begin(), ids->end());
+    ids->erase(std::unique(ids->begin(), ids->end()), ids->end());
+  }
+  out.explained = static_cast<int>(explained.size());
+  out.expected = static_cast<int>(expected.size());
+  return out;
+}
+
+bool PoleParticleFilter::Reanchor(const std::vector<std::pair<const PoleMeasurement*, int>>& near_misses,
                                   const Rigid2d& base_from_sensor) {
-  // The least likely particles go; each new one takes a near miss in turn, the heading of a
-  // particle drawn from the set, and sits where the sensor sees that landmark at exactly the
-  // observed range and bearing.
   std::vector<size_t> order(particles_.size());
   for (size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return particles_[a].log_weight < particles_[b].log_weight; });
   const Particle best = particles_[order.back()];
+
+  // The hypotheses: for each near miss and heading, the pose from which the sensor sees the
+  // landmark at exactly the observed range and bearing. The best explains the most distinct
+  // landmarks over the scans since the last fix, then has the highest weight.
+  const auto pose_seeing = [&](const PoleMeasurement& z, int j, double heading) {
+    const double sensor_heading = heading + base_from_sensor.rotation();
+    const Eigen::Vector2d sensor_xy =
+        StateOf(best, j).mean.head<2>() - z(0) * Eigen::Vector2d(std::cos(sensor_heading + z(1)), std::sin(sensor_heading + z(1)));
+    return Rigid2d(sensor_xy - Eigen::Rotation2Dd(heading) * base_from_sensor.translation(), heading);
+  };
+  const int steps = static_cast<int>(std::floor(config_.recovery_heading_span_rad / config_.recovery_heading_step_rad + 1e-9));
+  Rigid2d chosen;
+  Explanation best_explanation{-1, 0, 0.0};
+  for (const auto& [z, j] : near_misses) {
+    for (int s = -steps; s <= steps; ++s) {
+      const Rigid2d pose = pose_seeing(*z, j, best.pose.rotation() + s * config_.recovery_heading_step_rad);
+      const Explanation e = Explain(best, pose);
+      if (e.explained > best_explanation.explained ||
+          (e.explained == best_explanation.explained && e.log_weight > best_explanation.log_weight)) {
+        chosen = pose, best_explanation = e;
+      }
+    }
+  }
+  if (best_explanation.explained < config_.recovery_min_landmarks ||
+      best_explanation.explained <= Explain(best, best.pose).explained ||
+      best_explanation.explained < config_.recovery_min_seen * best_explanation.expected)
+    return false;
+
+  // The least likely particles go; the new ones scatter around the hypothesis by the sensor's
+  // noise at the range of the near misses.
   const size_t count = static_cast<size_t>(std::lround(config_.recovery_fraction * static_cast<double>(particles_.size())));
   for (size_t i = 0; i < count && i + 1 < order.size(); ++i) {
-    const auto& [z, j] = near_misses[i % near_misses.size()];
-    const Particle& donor = particles_[order[static_cast<size_t>(random_.UniformInt(0, static_cast<int>(order.size()) - 1))]];
-    const double heading = donor.pose.rotation();
-    const double sensor_heading = heading + base_from_sensor.rotation();
-    const double range = (*z)(0) + config_.range_sigma_m * random_.Normal();
-    const double bearing = (*z)(1) + config_.bearing_sigma_rad * random_.Normal();
-    const Eigen::Vector2d sensor_xy =
-        StateOf(best, j).mean.head<2>() - range * Eigen::Vector2d(std::cos(sensor_heading + bearing), std::sin(sensor_heading + bearing));
     Particle& p = particles_[order[i]];
     p = best;
-    p.pose = Rigid2d(sensor_xy - Eigen::Rotation2Dd(heading) * base_from_sensor.translation(), heading);
+    p.pose = Rigid2d(chosen.translation() + config_.range_sigma_m * Eigen::Vector2d(random_.Normal(), random_.Normal()),
+                     chosen.rotation() + config_.bearing_sigma_rad * random_.Normal());
   }
   // Every particle equally likely: the next observations decide.
   for (Particle& p : particles_) p.log_weight = -std::log(static_cast<double>(particles_.size()));
+  return true;
 }
 
 void PoleParticleFilter::Resample() {

@@ -15,13 +15,19 @@
 // with occlusion, or when lost). Lost needs both low: clutter alone or occlusion alone is not.
 // Re-anchoring (sensor resetting, Lenser and Veloso 2000): a wheel slip or a long coast can leave
 // the whole particle set off by more than the association gate, so that no particle ever
-// associates again. When, for recovery_after_updates updates with observations, the most likely
-// particle associated nothing although map landmarks were in view, and an observation lies
-// within recovery_radius_m of a map landmark of the same signature ("near miss"), and most of
-// the distinct landmarks expected in view over the health window (at least
-// recovery_min_expected of them: one pole the lidar misses is not enough) went unseen, a share
-// of the particles is redrawn at the poses that make each near miss an exact
-// sighting.
+// associates again. It is tried when the most likely particle associated nothing for
+// recovery_after_updates updates with observations (or the chair is lost), an observation lies
+// within the recovery radius of a map landmark of the same signature ("near miss": the radius
+// grows with the distance driven since the last fix, as the odometry drifts), and most of the
+// distinct landmarks expected in view over the health window (at least recovery_min_expected of
+// them: one pole the lidar misses is not enough) went unseen. Each near miss, at headings around
+// the most likely particle's, gives a hypothesis: the pose that makes it an exact sighting. A
+// hypothesis is tested against every scan since the filter last had a fix, carried to it by the
+// odometry; the best one is taken only if it explains at least recovery_min_landmarks distinct
+// landmarks, more than the present estimate does (an unmapped pole beside a mapped one explains
+// one), and at least recovery_min_seen of those it expects in view (a pose that lines up two
+// poles by chance expects many more it never sees); then a share of the particles is redrawn
+// around it.
 #pragma once
 
 #include <deque>
@@ -71,7 +77,14 @@ struct PoleParticleFilterConfig {
   // Re-anchoring (see above); recovery_fraction 0 turns it off.
   int recovery_after_updates = 3;
   int recovery_min_expected = 2;  // distinct landmarks expected (and mostly unseen) over the window
-  double recovery_radius_m = 1.5;
+  double recovery_radius_m = 1.5;          // the near-miss radius right after a fix ...
+  double recovery_radius_growth = 0.05;    // ... growing by this per metre driven without one ...
+  double recovery_radius_max_m = 5.0;      // ... up to this
+  int recovery_min_landmarks = 3;        // distinct landmarks a hypothesis must explain
+  double recovery_heading_span_rad = 0.1;  // hypotheses at headings within this of the estimate's
+  double recovery_heading_step_rad = 0.02;
+  double recovery_min_seen = 0.5;        // of the distinct landmarks a hypothesis expects in view, the share it must explain
+  int recovery_memory = 20;              // scans kept since the last fix, at most
   double recovery_fraction = 0.5;
 
   template <class A>
@@ -96,6 +109,13 @@ struct PoleParticleFilterConfig {
     a("recovery_after_updates", recovery_after_updates, {1, 100000});
     a("recovery_min_expected", recovery_min_expected, {1, 100000});
     a("recovery_radius_m", recovery_radius_m, {0.0, 100.0});
+    a("recovery_radius_growth", recovery_radius_growth, {0.0, 10.0});
+    a("recovery_radius_max_m", recovery_radius_max_m, {0.0, 100.0});
+    a("recovery_min_landmarks", recovery_min_landmarks, {1, 100000});
+    a("recovery_heading_span_rad", recovery_heading_span_rad, {0.0, 3.2});
+    a("recovery_heading_step_rad", recovery_heading_step_rad, {1e-4, 3.2});
+    a("recovery_min_seen", recovery_min_seen, {0.0, 1.0});
+    a("recovery_memory", recovery_memory, {1, 100000});
     a("recovery_fraction", recovery_fraction, {0.0, 1.0});
   }
 };
@@ -150,14 +170,24 @@ class PoleParticleFilter {
   int Associate(const Particle& particle, const Rigid2d& sensor, const PoleMeasurement& z, const std::vector<int>& candidates,
                 PoleLikelihood* like, PredictedPole* prediction) const;
   void Resample();
-  // Redraws the least likely particles at the poses that explain the near misses exactly.
-  void Reanchor(const std::vector<std::pair<const PoleMeasurement*, int>>& near_misses, const Rigid2d& base_from_sensor);
+  // Tests the re-anchoring hypotheses the near misses give; if one passes, redraws the least
+  // likely particles around it and returns true.
+  bool Reanchor(const std::vector<std::pair<const PoleMeasurement*, int>>& near_misses, const Rigid2d& base_from_sensor);
+  // How well a pose explains the scans since the last fix, seen from the poses the odometry
+  // gives back from `now` (the pose at the latest scan) on `owner`'s map.
+  struct Explanation {
+    int explained = 0;      // distinct landmarks associated
+    int expected = 0;       // distinct landmarks in view
+    double log_weight = 0;  // Eq. 20 summed over the observations (the clutter weight when unexplained)
+  };
+  Explanation Explain(const Particle& owner, const Rigid2d& now) const;
 
   const LandmarkGrid& map_;
   PoleParticleFilterConfig config_;
   RandomStream random_;
   VelocityMotionModel motion_;
   Eigen::Matrix3d q_;
+  double clutter_log_weight_;  // what an observation the map does not explain is worth: Eq. 20 at the gate for Q alone
   std::vector<Particle> particles_;
   LocalizationHealth health_;
   bool slipping_ = false;  // the last prediction was during a wheel slip
@@ -167,6 +197,13 @@ class PoleParticleFilter {
     double nis_sum = 0.0;                  // of its associations
   };
   int miss_streak_ = 0;  // updates in a row with near misses and no association
+  Rigid2d odometry_;     // the odometry (v, omega) integrated since Initialize, noise-free
+  struct Scan {
+    Rigid2d odometry, base_from_sensor;
+    std::vector<PoleMeasurement> observations;
+  };
+  std::deque<Scan> since_fix_;  // scans with observations since the estimate last associated while not lost
+  double since_fix_m_ = 0.0;    // odometry distance since then
   std::deque<WindowEntry> window_;  // the last health_window updates
   std::vector<int> nearby_;                            // scratch
 };

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "stack/common/angle.h"
 
@@ -36,9 +38,11 @@ struct DriveResult {
 // noise; every 0.1 s the poles within 8 m and 135 deg of straight ahead, with 3 cm, 0.01 rad and
 // 1 cm noise, seen from the true pose in the true world. The filter starts `start_error` off.
 // At step jump_step the chair is moved by `jump` (in its own frame) without the odometry knowing:
-// a wheel slip the encoders and the gyro both miss.
+// a wheel slip the encoders and the gyro both miss. `visible` (step, index in truth) can hide poles.
+using Visibility = std::function<bool(int step, size_t index)>;
 DriveResult Drive(const std::vector<MapLandmark>& truth, const LandmarkGrid& map, const Rigid2d& start_error, uint64_t seed,
-                  const PoleParticleFilterConfig& config = {}, int jump_step = -1, const Rigid2d& jump = Rigid2d()) {
+                  const PoleParticleFilterConfig& config = {}, int jump_step = -1, const Rigid2d& jump = Rigid2d(),
+                  const Visibility& visible = nullptr) {
   RandomStream world(seed, "world");
   PoleParticleFilter filter(map, config, RandomStream(seed, "filter"));
   Rigid2d pose(0.0, 0.0, 0.0);
@@ -51,8 +55,9 @@ DriveResult Drive(const std::vector<MapLandmark>& truth, const LandmarkGrid& map
     if (k == jump_step) pose = pose * jump;
     filter.Predict(v + world.Normal(0, 0.02), w + world.Normal(0, 0.01), dt);
     std::vector<PoleMeasurement> seen;
-    for (const MapLandmark& l : truth) {
-      const PredictedPole p = PredictPole(pose, l.mean);
+    for (size_t i = 0; i < truth.size(); ++i) {
+      if (visible && !visible(k, i)) continue;
+      const PredictedPole p = PredictPole(pose, truth[i].mean);
       if (p.z(0) > 8.0 || std::abs(p.z(1)) > 2.36) continue;
       seen.push_back(p.z + PoleMeasurement(world.Normal(0, 0.03), world.Normal(0, 0.01), world.Normal(0, 0.01)));
     }
@@ -102,6 +107,33 @@ TEST(PoleParticleFilter, ReanchorsAfterAnUnnoticedOneMetreSlip) {
   no_recovery.recovery_fraction = 0.0;
   const DriveResult stuck = Drive(truth, map, Rigid2d(), 64, no_recovery, 150, Rigid2d(1.2, 0.0, 0.0));
   EXPECT_GT(stuck.position_error_m.back(), 0.8) << "without re-anchoring the filter should stay off";
+}
+
+// An unmapped pole 1 m from a mapped one of the same radius, and for 4 s nothing else in view (a
+// truck parked along the curb): re-anchoring must not take the one pole for the other, which
+// would move an accurate filter 1 m (it does so when one explained landmark is enough, and the
+// landmarks it expects but does not see are not counted against it).
+TEST(PoleParticleFilter, AnUnmappedPoleBesideAMappedOneDoesNotPullAnAccurateFilterOff) {
+  const std::vector<MapLandmark> mapped = Sidewalk();
+  std::vector<MapLandmark> truth = mapped;
+  const auto twin = std::find_if(truth.begin(), truth.end(), [](const MapLandmark& l) {
+    return l.mean.x() == 12.0 && l.mean.y() < 0;
+  });
+  MapLandmark unmapped = *twin;
+  unmapped.mean.x() += 1.0;
+  truth.push_back(unmapped);
+  const LandmarkGrid map(mapped);
+  const Visibility truck = [&](int step, size_t index) { return step < 100 || step >= 140 || index + 1 == truth.size(); };
+  const DriveResult run = Drive(truth, map, Rigid2d(), 65, {}, -1, Rigid2d(), truck);
+  for (size_t k = 100; k < run.position_error_m.size(); ++k) ASSERT_LT(run.position_error_m[k], 0.15) << "at " << k * 0.1 << " s";
+  PoleParticleFilterConfig credulous;
+  credulous.recovery_min_landmarks = 1;
+  credulous.recovery_min_seen = 0.0;
+  const DriveResult pulled = Drive(truth, map, Rigid2d(), 65, credulous, -1, Rigid2d(), truck);
+  // The control: there the estimate sits between the two poses, 0.4-0.5 m off, until the truck
+  // has gone.
+  EXPECT_GT(*std::min_element(pulled.position_error_m.begin() + 125, pulled.position_error_m.begin() + 160), 0.3)
+      << "the scene should be one that fools a re-anchoring that takes one landmark as proof";
 }
 
 // With the particles' own landmark updates (FastSLAM's map step) the filter stays on the map, but
