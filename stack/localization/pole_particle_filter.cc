@@ -147,10 +147,8 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
     else unexplained.push_back(usable[i]);
   }
   WindowEntry entry{health_.observations, health_.associated, {}, seen_landmarks, nis[top]};
-  for (int j : nearby_) {
-    const PredictedPole p = PredictPole(sensor, StateOf(best, j).mean);
-    if (p.z(0) <= config_.expected_range_m && std::abs(p.z(1)) <= config_.field_of_view_rad / 2) entry.expected.push_back(j);
-  }
+  for (int j : nearby_)
+    if (InView(sensor, StateOf(best, j).mean)) entry.expected.push_back(j);
   const int expected = static_cast<int>(entry.expected.size());
   health_.expected = expected;
   std::vector<std::pair<const PoleMeasurement*, int>> near_misses;
@@ -222,6 +220,11 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   return health_;
 }
 
+bool PoleParticleFilter::InView(const Rigid2d& sensor, const Eigen::Vector3d& landmark) const {
+  const PredictedPole p = PredictPole(sensor, landmark);
+  return p.z(0) <= config_.expected_range_m && std::abs(p.z(1)) <= config_.field_of_view_rad / 2;
+}
+
 PoleParticleFilter::Explanation PoleParticleFilter::Explain(const Particle& owner, const Rigid2d& now) const {
   std::vector<int> explained, expected, nearby;
   Particle probe = owner;
@@ -231,10 +234,8 @@ PoleParticleFilter::Explanation PoleParticleFilter::Explain(const Particle& owne
     const Rigid2d sensor = probe.pose * scan.base_from_sensor;
     nearby.clear();
     map_.Query(sensor.translation(), config_.max_range_m + 1.0, &nearby);
-    for (int j : nearby) {
-      const PredictedPole p = PredictPole(sensor, StateOf(owner, j).mean);
-      if (p.z(0) <= config_.expected_range_m && std::abs(p.z(1)) <= config_.field_of_view_rad / 2) expected.push_back(j);
-    }
+    for (int j : nearby)
+      if (InView(sensor, StateOf(owner, j).mean)) expected.push_back(j);
     for (const PoleMeasurement& z : scan.observations) {
       PoleLikelihood like;
       PredictedPole prediction;
