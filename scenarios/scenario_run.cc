@@ -51,9 +51,8 @@ mapping::GroundTruth TruthOf(const worlds::World& world) {
   return truth;
 }
 
-// Each valid GPS fix of a drive against the true base position at its time (the chair's antenna
-// is above its base).
-// The drive's true path and its GPS alone against it (paper Fig. 2).
+// The drive's true path (a point every 0.5 m), and each valid GPS fix with its distance from the
+// true base position at its time (the chair's antenna is above its base; paper Fig. 2).
 void ScoreGpsAlone(const std::filesystem::path& log_file, const MapFrame& frame, DriveSummary* drive) {
   const io::LogReader log(log_file);
   if (!log.FindStream("gps") || !log.FindStream("ground_truth")) return;

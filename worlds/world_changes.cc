@@ -21,7 +21,9 @@ std::vector<size_t> RemovableTrees(const World& world) {
   return out;
 }
 
-bool ClearOfPoles(const World& world, const Eigen::Vector2d& xy, double radius_m, double gap_m, int except_id) {
+// Whether a tree of radius_m fits at xy: gap_m clear of every pole but except_id, clear of
+// standing people, benches and bikes.
+bool RoomForTree(const World& world, const Eigen::Vector2d& xy, double radius_m, double gap_m, int except_id) {
   for (const Pole& q : world.poles)
     if (q.id != except_id && (q.position - xy).norm() < q.radius_m + radius_m + gap_m) return false;
   for (const Pedestrian& p : world.pedestrians)
@@ -86,7 +88,7 @@ void ApplyWorldChanges(World& world, RandomStream& random) {
     bool planted = false;
     for (double dir : {first, -first}) {
       const Eigen::Vector2d xy = tree.position + c.Direction() * (dir * changes.swap_distance_m);
-      if (!ClearOfPoles(world, xy, tree.radius_m, world.spec.poles.min_gap_m, id)) continue;
+      if (!RoomForTree(world, xy, tree.radius_m, world.spec.poles.min_gap_m, id)) continue;
       RemovePole(world, id);
       Pole moved = tree;
       moved.position = xy;
@@ -107,7 +109,7 @@ void ApplyWorldChanges(World& world, RandomStream& random) {
     const double clear = world.spec.grid.sidewalk_width_m + 1.0, length = world.curb_sides[static_cast<size_t>(side)].Length();
     if (length < 2 * clear + 1) continue;
     const Pole tree = NewTree(world, side, random.Uniform(clear, length - clear), random);
-    if (!ClearOfPoles(world, tree.position, tree.radius_m, 2.0, -1)) continue;
+    if (!RoomForTree(world, tree.position, tree.radius_m, 2.0, -1)) continue;
     AddPole(world, tree);
     ++planted;
   }

@@ -128,10 +128,11 @@ class RouteDriver {
 
  private:
   double Curvature(double s) const;  // heading change per metre around s
+  // Where pedestrian k is at t_s: the crowd's position when the driver has it, else the free walk's.
+  Eigen::Vector2d PedestrianAt(size_t k, double t_s) const;
   // The sideways offset from the path that passes everything ahead with clearance, nearest
   // `wanted` and, less strongly, `current` (so a dodge holds its side); sets *wait when only a
   // pedestrian blocks every offset, and *walker when one of those is walking.
-  Eigen::Vector2d PedestrianAt(size_t k, double t_s) const;
   double ClearOffset(const Eigen::Vector2d& xy, double t_s, double wanted, double current, bool* wait, bool* walker) const;
   // What the footprint check looks at near the robot: circles (static scenery, standing pedestrians),
   // building footprints, and walls (fences, shop windows) as segments.

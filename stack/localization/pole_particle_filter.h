@@ -80,11 +80,11 @@ struct PoleParticleFilterConfig {
   double recovery_radius_m = 1.5;          // the near-miss radius right after a fix ...
   double recovery_radius_growth = 0.05;    // ... growing by this per metre driven without one ...
   double recovery_radius_max_m = 5.0;      // ... up to this
-  int recovery_min_landmarks = 3;        // distinct landmarks a hypothesis must explain
+  int recovery_min_landmarks = 3;          // distinct landmarks a hypothesis must explain
   double recovery_heading_span_rad = 0.1;  // hypotheses at headings within this of the estimate's
   double recovery_heading_step_rad = 0.02;
-  double recovery_min_seen = 0.5;        // of the distinct landmarks a hypothesis expects in view, the share it must explain
-  int recovery_memory = 20;              // scans kept since the last fix, at most
+  double recovery_min_seen = 0.5;          // of the distinct landmarks a hypothesis expects in view, the share it must explain
+  int recovery_memory = 20;                // scans kept since the last fix, at most
   double recovery_fraction = 0.5;
 
   template <class A>
