@@ -38,6 +38,10 @@ struct BaseSpec {
   double front_wheel_radius_m = 0.0;        // tricycle
   double caster_radius_m = 0.075;           // differential: caster wheels
   double caster_offset_m = 0.4;             // differential: casters ahead of / behind the axle
+  // Differential: the casters ride on springs (a mid-wheel-drive chair's suspension) so the drive
+  // wheels keep their grip where the ground bends, as in the dip at the foot of a curb ramp.
+  double caster_load_share = 0.3;           // of the weight, on the four casters on level ground
+  double caster_stiffness_npm = 6000.0;     // per caster spring (N/m)
   double max_speed_mps = 1.2;
   double max_yaw_rate_radps = 1.0;
   double max_acceleration_mps2 = 0.8;
@@ -59,6 +63,8 @@ struct BaseSpec {
     a("front_wheel_radius_m", front_wheel_radius_m, {0.0, 1.0});
     a("caster_radius_m", caster_radius_m, {0.01, 0.5});
     a("caster_offset_m", caster_offset_m, {0.05, 2.0});
+    a("caster_load_share", caster_load_share, {0.0, 0.9});
+    a("caster_stiffness_npm", caster_stiffness_npm, {100.0, 1e6});
     a("max_speed_mps", max_speed_mps, {0.1, 10.0});
     a("max_yaw_rate_radps", max_yaw_rate_radps, {0.1, 10.0});
     a("max_acceleration_mps2", max_acceleration_mps2, {0.05, 10.0});

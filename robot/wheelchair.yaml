@@ -13,6 +13,8 @@ base:
   track_width_m: 0.56
   caster_radius_m: 0.075     # 6 inch casters, front and rear
   caster_offset_m: 0.38
+  caster_load_share: 0.3     # sprung casters: the drive wheels carry 70 % of the weight on level ground
+  caster_stiffness_npm: 6000.0
   max_speed_mps: 1.2         # the local planner's upper bound (section 5.5.2)
   max_yaw_rate_radps: 1.0
   max_acceleration_mps2: 0.8

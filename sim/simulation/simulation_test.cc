@@ -26,6 +26,20 @@ void Drive(Simulation& sim, double v, double w, double seconds) {
   for (int i = 0; i < steps; ++i) sim.Step();
 }
 
+// Normal force (N) of the ground on a geom, summed over its contacts.
+double GroundForceOn(const Simulation& sim, const char* geom) {
+  const int id = mj_name2id(sim.model(), mjOBJ_GEOM, geom);
+  double total = 0;
+  for (int i = 0; i < sim.data()->ncon; ++i) {
+    const mjContact& c = sim.data()->contact[i];
+    if (c.geom1 != id && c.geom2 != id) continue;
+    mjtNum f[6];
+    mj_contactForce(sim.model(), sim.data(), i, f);
+    total += f[0];
+  }
+  return total;
+}
+
 }  // namespace
 
 TEST(Simulation, RobotsSettleOnTheirWheelsWithoutWarnings) {
@@ -118,6 +132,42 @@ TEST(Simulation, AWalkingPedestrianGoesAroundAChairStandingInItsWayInsteadOfPush
   EXPECT_LT(closest, 2.0);
   EXPECT_GT(sim.pedestrians().WaitedS(k), 0.3);
   EXPECT_GT((sim.pedestrians().Position(k) - on_path).norm(), 5.0);
+}
+
+// A mid-wheel-drive chair rides on its drive wheels: over the dip where the street meets a curb
+// ramp, rigid casters front and rear would lift the drive wheels off the ground and the chair
+// would coast on its frictionless casters. Its caster suspension keeps weight on the drive wheels
+// through the dip, and a chair stopped on the ramp stays where it stopped.
+TEST(Simulation, TheWheelchairKeepsTractionOnACurbRampAndStopsOnIt) {
+  const worlds::World w = World("tiny");
+  const robot::RobotSpec chair = Robot("wheelchair");
+  ASSERT_FALSE(w.ramps.empty());
+  const worlds::Ramp& ramp = w.ramps.front();
+  const Eigen::Vector2d foot = ramp.curb_center + ramp.outward * ramp.length_m;  // the dip
+  const Rigid2d start(foot + ramp.outward * 1.5, std::atan2(-ramp.outward.y(), -ramp.outward.x()));
+  Simulation sim(w, chair, start);
+  Drive(sim, 0, 0, 0.5);
+  const double weight = chair.base.mass_kg * 9.81;
+  msgs::VelocityCommand cmd;
+  cmd.linear_mps = 0.5;
+  sim.SetCommand(cmd);
+  double least_share = 1e9;
+  // Drive until the axle is 0.5 m up the ramp: the casters and the axle cross the dip.
+  while ((sim.MapFromBase().translation().head<2>() - foot).dot(-ramp.outward) < 0.5) {
+    ASSERT_LT(sim.time().seconds(), 12.0) << "the chair did not climb the ramp";
+    sim.Step();
+    const double along = (sim.MapFromBase().translation().head<2>() - foot).dot(-ramp.outward);
+    if (std::abs(along) < 0.6) {
+      const double drive = GroundForceOn(sim, "robot_left_wheel_tire") + GroundForceOn(sim, "robot_right_wheel_tire");
+      least_share = std::min(least_share, drive / weight);
+    }
+  }
+  EXPECT_GT(least_share, 0.4) << "the drive wheels carried too little of the chair's weight in the dip";
+  // Stopped on the ramp: it must not roll back down (a real chair's motors hold it).
+  Drive(sim, 0, 0, 1.0);
+  const Eigen::Vector3d stopped = sim.MapFromBase().translation();
+  Drive(sim, 0, 0, 3.0);
+  EXPECT_LT((sim.MapFromBase().translation() - stopped).norm(), 0.02);
 }
 
 TEST(Simulation, StartOutsideTheWorldIsAnInputError) {

@@ -20,6 +20,12 @@ double Respond(double current, double target, double dt, double tau, double max_
   return current + std::clamp(desired - current, -max_rate * dt, max_rate * dt);
 }
 
+// The chair controller's integral action: torque per radian the wheel lags its integrated target
+// (N m/rad), and the lag it remembers at most (rad), so a wheel held against a curb does not wind
+// up. 200 N m/rad holds 190 kg on an 8 % curb ramp with the wheels 0.07 rad (1 cm) back.
+constexpr double kHoldGainNmPerRad = 200.0;
+constexpr double kMaxHoldLagRad = 0.25;
+
 }  // namespace
 
 MotionControl::MotionControl(const robot::BaseSpec& base, const mjModel* model) : base_(base) {
@@ -27,8 +33,11 @@ MotionControl::MotionControl(const robot::BaseSpec& base, const mjModel* model) 
     steer_ = Actuator(model, "steer_servo");
     front_ = Actuator(model, "front_motor");
   } else {
-    left_ = Actuator(model, "left_motor");
-    right_ = Actuator(model, "right_motor");
+    for (auto [wheel, name] : {std::pair{&left_, "left_motor"}, std::pair{&right_, "right_motor"}}) {
+      wheel->actuator = Actuator(model, name);
+      wheel->qpos = model->jnt_qposadr[model->actuator_trnid[2 * wheel->actuator]];
+      wheel->kv = model->actuator_gainprm[mjNGAIN * wheel->actuator];
+    }
   }
 }
 
@@ -40,8 +49,13 @@ void MotionControl::Apply(double dt, mjData* d) {
   w_ = Respond(w_, w_target, dt, base_.response_time_s, 2 * base_.max_acceleration_mps2 / base_.track_width_m);
   if (steer_ < 0) {
     const double half = base_.track_width_m / 2;
-    d->ctrl[left_] = (v_ - w_ * half) / base_.wheel_radius_m;
-    d->ctrl[right_] = (v_ + w_ * half) / base_.wheel_radius_m;
+    if (!angle_targets_set_) {
+      left_.angle_target = d->qpos[left_.qpos];
+      right_.angle_target = d->qpos[right_.qpos];
+      angle_targets_set_ = true;
+    }
+    d->ctrl[left_.actuator] = left_.Control((v_ - w_ * half) / base_.wheel_radius_m, dt, d);
+    d->ctrl[right_.actuator] = right_.Control((v_ + w_ * half) / base_.wheel_radius_m, dt, d);
     return;
   }
   // Tricycle: steer so the rear axle turns at w for speed v; drive the front wheel along its heading.
@@ -49,6 +63,14 @@ void MotionControl::Apply(double dt, mjData* d) {
   steer = std::clamp(steer, -base_.max_steer_rad, base_.max_steer_rad);
   d->ctrl[steer_] = steer;
   d->ctrl[front_] = v_ / (std::cos(steer) * base_.front_wheel_radius_m);
+}
+
+double MotionControl::DriveWheel::Control(double wanted_radps, double dt, const mjData* d) {
+  const double angle = d->qpos[qpos];
+  angle_target += wanted_radps * dt;
+  const double lag = std::clamp(angle_target - angle, -kMaxHoldLagRad, kMaxHoldLagRad);
+  angle_target = angle + lag;  // anti-windup
+  return wanted_radps + kHoldGainNmPerRad / kv * lag;
 }
 
 }  // namespace sws::sim

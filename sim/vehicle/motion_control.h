@@ -1,7 +1,9 @@
 // The motion control module (the paper's MCM, section 5.1): takes (v, w) commands and turns them
 // into wheel speed targets with a realistic response: commands clamped to the robot's limits,
 // then a first-order lag and an acceleration limit, as a power chair's controller (or a person
-// pedalling a trike) responds.
+// pedalling a trike) responds. A power chair's motor controller also holds the wheel angle it
+// has driven to (proportional-integral speed control, like the brake that holds a parked chair),
+// so the chair stops on a ramp instead of creeping down it; the trike's rider does not.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -29,7 +31,19 @@ class MotionControl {
   msgs::VelocityCommand command_;
   double v_ = 0.0;
   double w_ = 0.0;
-  int left_ = -1, right_ = -1, steer_ = -1, front_ = -1;  // actuator ids
+  // A drive wheel of the differential base: its servo's speed target (rad/s) is the wanted speed
+  // plus the hold term on how far the wheel lags the angle the wanted speeds integrate to.
+  struct DriveWheel {
+    int actuator = -1;
+    int qpos = -1;             // the wheel joint's angle in data->qpos
+    double kv = 0.0;           // the servo's velocity gain (N m s/rad)
+    double angle_target = 0.0;  // rad
+    double Control(double wanted_radps, double dt, const mjData* d);
+  };
+
+  DriveWheel left_, right_;            // differential
+  int steer_ = -1, front_ = -1;        // tricycle actuator ids
+  bool angle_targets_set_ = false;     // the drive wheels' angle targets start where the wheels are
 };
 
 }  // namespace sws::sim

@@ -38,6 +38,37 @@ std::string Wheel(const std::string& joint, const Eigen::Vector3d& pos, double r
       indent, joint, V(pos), radius, mass, friction, kRobotGeomGroup, kCollide, kVisual);
 }
 
+// The differential base's four casters, each on a sprung vertical slide: at rest on level ground
+// (slide at 0) the springs carry `caster_load_share` of the weight, and they give 4 cm before the
+// caster meets its stop, so a dip or a bump moves load between casters and drive wheels instead
+// of lifting the drive wheels off. Frictionless (condim 1): a swivel caster rolls any way.
+std::string Casters(const robot::BaseSpec& b, double mass_kg) {
+  constexpr double kGravity = 9.81, kCasterMass = 0.5, kTravel = 0.04;
+  const double k = b.caster_stiffness_npm;
+  const double preload = b.caster_load_share * mass_kg * kGravity / 4;  // N per caster
+  const double squeeze = preload / k;                                   // spring compression at rest (m)
+  // Near-critical damping of the chair's quarter mass on the spring.
+  const double damping = 2.0 * std::sqrt(k * mass_kg / 4);
+  std::string w;
+  const double half_track = b.track_width_m / 2;
+  for (double x : {b.caster_offset_m, -b.caster_offset_m}) {
+    for (double y : {half_track * 0.8, -half_track * 0.8}) {
+      const std::string name = fmt::format("robot_caster_{}{}", x > 0 ? "front" : "rear", y > 0 ? "_left" : "_right");
+      w += fmt::format("      <body name=\"{}_body\" pos=\"{:.4f} {:.4f} {:.4f}\">\n", name, x, y, b.caster_radius_m);
+      w += fmt::format(
+          "        <joint name=\"{}_spring\" type=\"slide\" axis=\"0 0 1\" stiffness=\"{:.1f}\" springref=\"{:.5f}\" "
+          "damping=\"{:.1f}\" limited=\"true\" range=\"{:.5f} {:.5f}\"/>\n",
+          name, k, -squeeze, damping, -squeeze, kTravel);
+      w += fmt::format(
+          "        <geom name=\"{}\" type=\"sphere\" size=\"{:.4f}\" mass=\"{:.2f}\" condim=\"1\" priority=\"1\" group=\"{}\" "
+          "rgba=\"0.1 0.1 0.1 1\" {}/>\n",
+          name, b.caster_radius_m, kCasterMass, kRobotGeomGroup, kCollide);
+      w += "      </body>\n";
+    }
+  }
+  return w;
+}
+
 }  // namespace
 
 worlds::MjcfAdditions RobotMjcf(const robot::RobotSpec& spec, const Rigid3d& map_from_base) {
@@ -71,15 +102,7 @@ worlds::MjcfAdditions RobotMjcf(const robot::RobotSpec& spec, const Rigid3d& map
   if (!tricycle) {
     w += Wheel("robot_left_wheel", {0, half_track, r}, r, wheel_mass, b.tire_friction, "      ");
     w += Wheel("robot_right_wheel", {0, -half_track, r}, r, wheel_mass, b.tire_friction, "      ");
-    for (double x : {b.caster_offset_m, -b.caster_offset_m}) {
-      for (double y : {half_track * 0.8, -half_track * 0.8}) {
-        w += fmt::format(
-            "      <geom name=\"robot_caster_{}{}\" type=\"sphere\" size=\"{:.4f}\" pos=\"{:.4f} {:.4f} {:.4f}\" mass=\"0.5\" "
-            "condim=\"1\" priority=\"1\" group=\"{}\" rgba=\"0.1 0.1 0.1 1\" {}/>\n",
-            x > 0 ? "front" : "rear", y > 0 ? "_left" : "_right", b.caster_radius_m, x, y, b.caster_radius_m,
-            kRobotGeomGroup, kCollide);
-      }
-    }
+    w += Casters(b, chassis_mass + wheels * wheel_mass);
   } else {
     w += Wheel("robot_rear_left_wheel", {0, half_track, r}, r, wheel_mass, b.tire_friction, "      ");
     w += Wheel("robot_rear_right_wheel", {0, -half_track, r}, r, wheel_mass, b.tire_friction, "      ");
@@ -98,7 +121,8 @@ worlds::MjcfAdditions RobotMjcf(const robot::RobotSpec& spec, const Rigid3d& map
   for (size_t i = 0; i < spec.gps.size(); ++i) w += Site(robot::GpsChannel(i), spec.gps[i].mount);
   w += "    </body>\n";
 
-  // Motors: velocity servos with a torque limit, so grades slow the robot and wheels can slip.
+  // Motors: velocity servos with a torque limit, so steep grades slow the robot and wheels can
+  // slip (the chair's controller adds its hold term to the speed target, motion_control.h).
   std::string& s = out.sections;
   s += "  <actuator>\n";
   const double kv = 30.0;
