@@ -191,22 +191,23 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   health_.mean_nis = matched > 0 ? nis_sum / matched : 0.0;
   const bool unexplained_observations =
       observed >= config_.lost_min_observations && health_.associated_fraction < config_.lost_min_associated;
-  const bool unseen_map = expected_sum >= config_.lost_min_expected && health_.seen_fraction < config_.lost_min_seen;
-  health_.lost = unexplained_observations && unseen_map;
+  const bool map_unseen = health_.seen_fraction < config_.lost_min_seen;
+  health_.lost = unexplained_observations && map_unseen && expected_sum >= config_.lost_min_expected;
 
   if (health_.associated > 0 && !health_.lost) {
     since_fix_.clear();
     since_fix_m_ = 0.0;
-  } else if (!usable.empty()) {
+  } else if (!usable.empty() && (since_fix_.empty() || (since_fix_.back().odometry.inverse() * odometry_).translation().norm() >=
+                                                           config_.recovery_scan_spacing_m)) {
     Scan scan{odometry_, base_from_sensor, {}};
     for (const PoleMeasurement* z : usable) scan.observations.push_back(*z);
     since_fix_.push_back(std::move(scan));
     while (static_cast<int>(since_fix_.size()) > config_.recovery_memory) since_fix_.pop_front();
   }
   const bool stuck = miss_streak_ >= config_.recovery_after_updates || health_.lost;
-  const bool map_unseen_for_recovery = unseen_map && expected_sum >= config_.recovery_min_expected;
-  if (stuck && map_unseen_for_recovery && !near_misses.empty() && config_.recovery_fraction > 0.0 &&
-      Reanchor(near_misses, base_from_sensor)) {
+  const bool map_unseen_for_recovery = map_unseen && expected_sum >= config_.recovery_min_expected;
+  if (stuck && map_unseen_for_recovery && since_fix_m_ >= config_.recovery_min_travel_m && !near_misses.empty() &&
+      config_.recovery_fraction > 0.0 && Reanchor(near_misses, base_from_sensor)) {
     miss_streak_ = 0;
     since_fix_.clear();
     since_fix_m_ = 0.0;
@@ -282,7 +283,9 @@ bool PoleParticleFilter::Reanchor(const std::vector<std::pair<const PoleMeasurem
       }
     }
   }
-  if (best_explanation.explained < config_.recovery_min_landmarks ||
+  const double reach = config_.recovery_reach_m + config_.recovery_reach_per_m * since_fix_m_;
+  if ((chosen.translation() - best.pose.translation()).norm() > reach ||
+      best_explanation.explained < config_.recovery_min_landmarks ||
       best_explanation.explained <= Explain(best, best.pose).explained ||
       best_explanation.explained < config_.recovery_min_seen * best_explanation.expected)
     return false;

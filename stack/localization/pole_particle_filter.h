@@ -27,7 +27,11 @@
 // landmarks, more than the present estimate does (an unmapped pole beside a mapped one explains
 // one), and at least recovery_min_seen of those it expects in view (a pose that lines up two
 // poles by chance expects many more it never sees); then a share of the particles is redrawn
-// around it.
+// around it. Nothing is tried before the chair has driven recovery_min_travel_m since its last
+// fix: odometry cannot drift while the chair stands, but a crowd around it can hide every pole
+// and stand where a hypothesis wants poles. For the same reason a hypothesis farther from the
+// estimate than recovery_reach_m plus recovery_reach_per_m of the distance driven since the fix
+// is not taken (among 160 people, 1.3 m after a stop, one lay 1.9 m off).
 #pragma once
 
 #include <deque>
@@ -65,18 +69,22 @@ struct PoleParticleFilterConfig {
   // lost_min_observations were made and fewer than lost_min_associated of them were associated,
   // and of the distinct map landmarks expected in view over the window (within expected_range_m
   // and the field of view; at least lost_min_expected of them) fewer than lost_min_seen were
-  // seen at least once.
+  // seen at least once. Two: the lidar misses a single pole in view for 4 s often enough (with
+  // half the landmarks, at 1 the flag was up 10.7 % of the time on an accurate pose, at 2 2.6 %).
   // Where the map has nothing in view the chair coasts on odometry; that is not lost.
   int health_window = 20;
   int lost_min_observations = 10;
   double lost_min_associated = 0.3;
-  int lost_min_expected = 1;
+  int lost_min_expected = 2;
   double lost_min_seen = 0.3;
   double expected_range_m = 8.0;
   double field_of_view_rad = 4.71;  // the nodding Hokuyo's 270 degrees
   // Re-anchoring (see above); recovery_fraction 0 turns it off.
   int recovery_after_updates = 3;
   int recovery_min_expected = 2;  // distinct landmarks expected (and mostly unseen) over the window
+  double recovery_min_travel_m = 1.0;      // driven since the last fix (odometry)
+  double recovery_reach_m = 0.5;           // a hypothesis' distance from the estimate, at most ...
+  double recovery_reach_per_m = 0.5;       // ... plus this per metre driven since the last fix
   double recovery_radius_m = 1.5;          // the near-miss radius right after a fix ...
   double recovery_radius_growth = 0.05;    // ... growing by this per metre driven without one ...
   double recovery_radius_max_m = 5.0;      // ... up to this
@@ -84,7 +92,9 @@ struct PoleParticleFilterConfig {
   double recovery_heading_span_rad = 0.1;  // hypotheses at headings within this of the estimate's
   double recovery_heading_step_rad = 0.02;
   double recovery_min_seen = 0.5;          // of the distinct landmarks a hypothesis expects in view, the share it must explain
-  int recovery_memory = 20;                // scans kept since the last fix, at most
+  int recovery_memory = 20;                // scans kept since the last fix, at most ...
+  double recovery_scan_spacing_m = 0.1;    // ... each this far from the one before (a standing
+                                           // chair keeps one view of the people around it)
   double recovery_fraction = 0.5;
 
   template <class A>
@@ -108,6 +118,9 @@ struct PoleParticleFilterConfig {
     a("field_of_view_rad", field_of_view_rad, {0.01, 6.3});
     a("recovery_after_updates", recovery_after_updates, {1, 100000});
     a("recovery_min_expected", recovery_min_expected, {1, 100000});
+    a("recovery_min_travel_m", recovery_min_travel_m, {0.0, 1000.0});
+    a("recovery_reach_m", recovery_reach_m, {0.0, 1000.0});
+    a("recovery_reach_per_m", recovery_reach_per_m, {0.0, 1000.0});
     a("recovery_radius_m", recovery_radius_m, {0.0, 100.0});
     a("recovery_radius_growth", recovery_radius_growth, {0.0, 10.0});
     a("recovery_radius_max_m", recovery_radius_max_m, {0.0, 100.0});
@@ -116,6 +129,7 @@ struct PoleParticleFilterConfig {
     a("recovery_heading_step_rad", recovery_heading_step_rad, {1e-4, 3.2});
     a("recovery_min_seen", recovery_min_seen, {0.0, 1.0});
     a("recovery_memory", recovery_memory, {1, 100000});
+    a("recovery_scan_spacing_m", recovery_scan_spacing_m, {0.0, 100.0});
     a("recovery_fraction", recovery_fraction, {0.0, 1.0});
   }
 };

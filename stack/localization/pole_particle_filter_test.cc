@@ -39,10 +39,12 @@ struct DriveResult {
 // 1 cm noise, seen from the true pose in the true world. The filter starts `start_error` off.
 // At step jump_step the chair is moved by `jump` (in its own frame) without the odometry knowing:
 // a wheel slip the encoders and the gyro both miss. `visible` (step, index in truth) can hide poles.
+// `speed` (step) can replace the 1 m/s.
 using Visibility = std::function<bool(int step, size_t index)>;
+using Speed = std::function<double(int step)>;
 DriveResult Drive(const std::vector<MapLandmark>& truth, const LandmarkGrid& map, const Rigid2d& start_error, uint64_t seed,
                   const PoleParticleFilterConfig& config = {}, int jump_step = -1, const Rigid2d& jump = Rigid2d(),
-                  const Visibility& visible = nullptr) {
+                  const Visibility& visible = nullptr, const Speed& speed = nullptr) {
   RandomStream world(seed, "world");
   PoleParticleFilter filter(map, config, RandomStream(seed, "filter"));
   Rigid2d pose(0.0, 0.0, 0.0);
@@ -50,7 +52,7 @@ DriveResult Drive(const std::vector<MapLandmark>& truth, const LandmarkGrid& map
   DriveResult run;
   const double dt = 0.1;
   for (int k = 0; k < 400; ++k) {
-    const double v = 1.0, w = 0.05 * std::sin(k * dt / 4.0);
+    const double v = speed ? speed(k) : 1.0, w = 0.05 * std::sin(k * dt / 4.0);
     pose = DriveArc(pose, v, w, dt);
     if (k == jump_step) pose = pose * jump;
     filter.Predict(v + world.Normal(0, 0.02), w + world.Normal(0, 0.01), dt);
@@ -138,6 +140,36 @@ TEST(PoleParticleFilter, AnUnmappedPoleBesideAMappedOneDoesNotPullAnAccurateFilt
 
 // With the particles' own landmark updates (FastSLAM's map step) the filter stays on the map, but
 // drifts within the landmarks' uncertainty: why the updates are off by default.
+TEST(PoleParticleFilter, PeopleAroundAStoppedChairDoNotPullItOff) {
+  // The chair stops at 10 s for 8 s and then drives on; from 10 to 19 s people stand around it
+  // and hide every pole, standing like the mapped poles near it moved 1.4 m ahead, so a pose
+  // 1.4 m ahead explains four mapped poles and the true one none.
+  const std::vector<MapLandmark> mapped = Sidewalk();
+  std::vector<MapLandmark> truth = mapped;
+  for (const MapLandmark& l : mapped) {
+    if (l.mean.x() != 6.0 && l.mean.x() != 12.0) continue;
+    MapLandmark person = l;
+    person.mean.x() += 1.4;
+    truth.push_back(person);
+  }
+  const size_t people_from = mapped.size();
+  const Visibility crowd = [&](int step, size_t index) {
+    const bool crowded = step >= 100 && step < 190;
+    return crowded == (index >= people_from);
+  };
+  const Speed stop = [](int step) { return step >= 100 && step < 180 ? 0.0 : 1.0; };
+  const LandmarkGrid map(mapped);
+  const DriveResult run = Drive(truth, map, Rigid2d(), 66, {}, -1, Rigid2d(), crowd, stop);
+  for (size_t k = 100; k < run.position_error_m.size(); ++k) ASSERT_LT(run.position_error_m[k], 0.15) << "at " << k * 0.1 << " s";
+  // The control, with re-anchoring allowed while standing and at any distance: pulled off.
+  PoleParticleFilterConfig anywhere;
+  anywhere.recovery_min_travel_m = 0.0;
+  anywhere.recovery_reach_m = 100.0;
+  const DriveResult pulled = Drive(truth, map, Rigid2d(), 66, anywhere, -1, Rigid2d(), crowd, stop);
+  EXPECT_GT(*std::max_element(pulled.position_error_m.begin() + 100, pulled.position_error_m.begin() + 190), 1.0)
+      << "the scene should be one that fools a re-anchoring without the travel and reach gates";
+}
+
 TEST(PoleParticleFilter, WithLandmarkUpdatesItStaysLocalizedButLooser) {
   const std::vector<MapLandmark> truth = Sidewalk();
   const LandmarkGrid map(truth);
