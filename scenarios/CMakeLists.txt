@@ -5,10 +5,14 @@ sws_library(scenarios_record
 
 # Localization runs on chair logs (sws localize).
 sws_library(scenarios_localize
-  SOURCES localize_run.cc
+  SOURCES localize_run.cc sensor_faults.cc
   DEPS stack_localization stack_perception stack_perception_2d stack_mapping stack_log worlds fmt::fmt nlohmann_json::nlohmann_json)
 
 # Scenario files and their runs (sws run).
 sws_library(scenarios_run
   SOURCES false_landmarks.cc scenario_run.cc scenario_spec.cc
   DEPS scenarios_localize scenarios_record stack_mapping worlds fmt::fmt nlohmann_json::nlohmann_json)
+
+sws_test(scenarios_test
+  SOURCES sensor_faults_test.cc
+  DEPS scenarios_localize)

@@ -133,16 +133,19 @@ void RunChairLog(const io::LogReader& log, const LocalizeOptions& o, localizatio
     update(z, odom.At(now).inverse() * odom.At(sweep.stamp), now);
   };
   const Time start = log.start_time(), end = log.end_time();
+  SensorFaults faults(o.config.faults, start);
   io::LogCursor cursor = log.Merge({"wheel_ticks", "imu", "servo", "lidar_nodding"});
   int64_t count = 0;
   while (std::optional<io::LogRecord> rec = cursor.Next()) {
-    if (const auto* imu = std::get_if<msgs::Imu>(&rec->message)) {
+    if (auto* imu = std::get_if<msgs::Imu>(&rec->message)) {
+      faults.Apply(*imu);
       odometry.AddImu(*imu);
     } else if (const auto* servo = std::get_if<msgs::ServoAngle>(&rec->message)) {
       aggregator.AddServo(*servo);
     } else if (const auto* scan = std::get_if<msgs::LaserScan>(&rec->message)) {
-      if (started) scans.push_back(*scan);
-    } else if (const auto* ticks = std::get_if<msgs::WheelTicks>(&rec->message)) {
+      if (started && faults.Keep(*scan)) scans.push_back(*scan);
+    } else if (auto* ticks = std::get_if<msgs::WheelTicks>(&rec->message)) {
+      faults.Apply(*ticks);
       const std::optional<localization::OdometryStep> step = odometry.AddTicks(*ticks);
       odom.Add(ticks->stamp, odometry.pose());
       if (!started) {
@@ -215,6 +218,9 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
     const io::StreamInfo& info = log.Stream(s);  // throws naming the missing stream
     if (info.count == 0) throw InputError(fmt::format("{}: stream '{}' is empty", file, s));
   }
+  if (range_bearing && !o.config.faults.empty())
+    throw InputError(fmt::format("{}: faults act on a chair log's sensor streams; this is a range-bearing log", file));
+  SensorFaults(o.config.faults, log.start_time());  // throws naming a bad fault before any work
 
   // The map, checked against the log's world, thinned to the landmark fraction.
   std::string map_file;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/sensor_faults.h"
 #include "stack/localization/pole_particle_filter.h"
 #include "stack/mapping/map_files.h"
 #include "stack/localization/wheel_gyro_odometry.h"
@@ -34,6 +35,7 @@ struct LocalizeConfig {
   double failure_s = 3.0;
   int reference_landmarks = 30;  // for the 1D error (paper section 6.2)
   double reference_match_radius_m = 0.5;  // a true pole's map landmark, for the 1D error
+  std::vector<SensorFault> faults;        // injected into a chair log's streams (sensor_faults.h)
 
   template <class A>
   void Visit(A& a) {
@@ -46,6 +48,7 @@ struct LocalizeConfig {
     a("failure_s", failure_s, {0.0, 1e6});
     a("reference_landmarks", reference_landmarks, {1, 100000});
     a("reference_match_radius_m", reference_match_radius_m, {0.01, 10.0});
+    a("faults", faults);
   }
 };
 
