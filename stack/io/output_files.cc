@@ -43,6 +43,7 @@ void WriteFileAtomically(const fs::path& path, std::string_view contents) {
 
 OutputDirectory::OutputDirectory(fs::path dir) : dir_(std::move(dir)) {
   std::error_code ec;
+  created_dir_ = !fs::exists(dir_, ec);
   fs::create_directories(dir_, ec);
   if (ec || !fs::is_directory(dir_)) {
     throw InputError(fmt::format("{}: cannot create output folder ({})", dir_.string(),
@@ -56,6 +57,7 @@ OutputDirectory::OutputDirectory(fs::path dir) : dir_(std::move(dir)) {
 OutputDirectory::~OutputDirectory() {
   std::error_code ec;
   fs::remove_all(staging_, ec);
+  if (!committed_ && created_dir_) fs::remove(dir_, ec);  // only if still empty
 }
 
 void OutputDirectory::Add(const std::string& name, std::string_view contents) {

@@ -35,6 +35,7 @@ class OutputDirectory {
 
  private:
   std::filesystem::path dir_;
+  bool created_dir_ = false;  // dir_ did not exist: removed again if nothing is committed
   std::filesystem::path staging_;
   std::vector<std::string> names_;
   bool committed_ = false;

@@ -44,12 +44,22 @@ TEST(OutputDirectory, FilesAppearOnlyOnCommit) {
 }
 
 TEST(OutputDirectory, AbandonedOutputLeavesNothing) {
-  const fs::path dir = TempDir("abandon");
+  // A folder it made goes again; a folder that was there stays, as it was.
+  const fs::path made = TempDir("abandon");
+  ASSERT_FALSE(fs::exists(made));
   {
-    OutputDirectory out(dir);
+    OutputDirectory out(made);
     out.Add("a.txt", "alpha");
   }
-  EXPECT_TRUE(fs::is_empty(dir));
+  EXPECT_FALSE(fs::exists(made));
+  const fs::path there = TempDir("abandon_existing");
+  fs::create_directories(there);
+  {
+    OutputDirectory out(there);
+    out.Add("a.txt", "alpha");
+  }
+  EXPECT_TRUE(fs::is_directory(there));
+  EXPECT_TRUE(fs::is_empty(there));
 }
 
 TEST(OutputDirectory, UnwritableFolderIsAnInputError) {
