@@ -27,6 +27,9 @@ struct WheelGyroOdometryConfig {
   bool use_gyro = true;
   // Encoder and gyro turn rates further apart than this: a wheel slips (noise: under 0.01).
   double slip_threshold_radps = 0.05;
+  // A disagreement with one encoder at zero while the other moved this far in the step: that
+  // encoder is stuck; the other and the gyro give the speed (0: off).
+  double stuck_encoder_min_m = 0.005;
   double stationary_s = 0.5;   // no tick for this long: standing still, the gyro reads its bias
   // The bias is the mean of the gyro's readings while standing, over at most this many of them
   // (older ones are forgotten in proportion, so a drifting bias is followed).
@@ -46,6 +49,7 @@ struct WheelGyroOdometryConfig {
     a("track_width_m", track_width_m, {0.05, 10.0});
     a("use_gyro", use_gyro);
     a("slip_threshold_radps", slip_threshold_radps, {0.0, 100.0});
+    a("stuck_encoder_min_m", stuck_encoder_min_m, {0.0, 10.0});
     a("stationary_s", stationary_s, {0.0, 100.0});
     a("bias_memory_samples", bias_memory_samples, {1, 100000000});
     a("moving_bias_time_constant_s", moving_bias_time_constant_s, {0.0, 1e6});
@@ -74,6 +78,7 @@ class WheelGyroOdometry {
   const Rigid2d& pose() const { return pose_; }  // odom_from_base
   double gyro_bias_radps() const { return bias_; }
   double track_scale() const { return track_scale_; }  // effective / configured track width
+  int64_t stuck_encoder_steps() const { return stuck_encoder_steps_; }  // steps bridged so far
 
  private:
   WheelGyroOdometryConfig config_;
@@ -82,6 +87,7 @@ class WheelGyroOdometry {
   Time last_motion_;
   double bias_ = 0.0;
   double track_scale_ = 1.0;
+  int64_t stuck_encoder_steps_ = 0;
   double standing_sum_ = 0.0, standing_count_ = 0.0;  // gyro readings while standing
   Rigid2d pose_;
 };

@@ -98,5 +98,54 @@ TEST(WheelGyroOdometry, AWheelSpinningIsFlaggedAndTheGyroHoldsTheHeading) {
   EXPECT_LT(std::abs(odometry.pose().rotation()), 0.01);
 }
 
+TEST(WheelGyroOdometry, TheOtherWheelAndTheGyroBridgeAStuckEncoder) {
+  // 20 s straight at 1 m/s, then 10 s turning at 0.2 rad/s; the left encoder stuck from 5 to
+  // 10 s and from 22 to 25 s. Without the bridge the odometry loses half of the
+  // 8 m driven meanwhile.
+  auto drive = [](double stuck_min_m, int64_t* bridged) {
+    WheelGyroOdometryConfig config;
+    config.stuck_encoder_min_m = stuck_min_m;
+    WheelGyroOdometry odometry(config);
+    const double r = config.wheel_radius_m, b = config.track_width_m, cpr = 16384;
+    double left = 0, right = 0;
+    int64_t lost = 0, stuck_at = 0;
+    bool was_stuck = false;
+    Rigid2d truth;
+    for (int k = 0; k <= 3000; ++k) {
+      const double t = k * 0.01;
+      const double v = t < 1.0 ? 0.0 : 1.0, w = t < 20.0 ? 0.0 : 0.2;
+      if (k > 0) {
+        truth = DriveArc(truth, v, w, 0.01);
+        left += (v - w * b / 2) * 0.01 / r;
+        right += (v + w * b / 2) * 0.01 / r;
+      }
+      msgs::Imu imu;
+      imu.stamp = Time::FromSeconds(t);
+      imu.angular_velocity_radps.z() = w;
+      odometry.AddImu(imu);
+      if (k % 2 != 0) continue;
+      msgs::WheelTicks ticks;
+      ticks.stamp = Time::FromSeconds(t);
+      const int64_t raw_left = static_cast<int64_t>(std::floor(left / (2 * M_PI) * cpr));
+      const bool stuck = (t >= 5.0 && t < 10.0) || (t >= 22.0 && t < 25.0);
+      if (stuck && !was_stuck) stuck_at = raw_left;
+      if (!stuck && was_stuck) lost += raw_left - stuck_at;
+      was_stuck = stuck;
+      ticks.left_ticks = (stuck ? stuck_at : raw_left) - lost;
+      ticks.right_ticks = static_cast<int64_t>(std::floor(right / (2 * M_PI) * cpr));
+      ticks.ticks_per_revolution = static_cast<int32_t>(cpr);
+      odometry.AddTicks(ticks);
+    }
+    *bridged = odometry.stuck_encoder_steps();
+    return (odometry.pose().translation() - truth.translation()).norm();
+  };
+  int64_t bridged = 0, off = 0;
+  const double with_bridge = drive(0.005, &bridged), without = drive(0.0, &off);
+  EXPECT_GT(without, 3.0);
+  EXPECT_LT(with_bridge, 0.05);
+  EXPECT_GE(bridged, 390);  // of the 400 encoder steps stuck
+  EXPECT_EQ(off, 0);
+}
+
 }  // namespace
 }  // namespace sws::localization
