@@ -11,6 +11,23 @@
 namespace sws::localization {
 namespace {
 
+// A gyro reading of yaw rate w at t, and the encoder counts of wheels turned `left` and `right`
+// radians (cpr counts per revolution).
+msgs::Imu GyroAt(double t, double w) {
+  msgs::Imu imu;
+  imu.stamp = Time::FromSeconds(t);
+  imu.angular_velocity_radps.z() = w;
+  return imu;
+}
+msgs::WheelTicks TicksAt(double t, double left, double right, double cpr) {
+  msgs::WheelTicks ticks;
+  ticks.stamp = Time::FromSeconds(t);
+  ticks.left_ticks = static_cast<int64_t>(std::floor(left / (2 * M_PI) * cpr));
+  ticks.right_ticks = static_cast<int64_t>(std::floor(right / (2 * M_PI) * cpr));
+  ticks.ticks_per_revolution = static_cast<int32_t>(cpr);
+  return ticks;
+}
+
 // The chair stands 3 s, then drives 60 s at 0.8 m/s turning at 0.1 rad/s. Its encoders see the
 // wheels' true travel, but its track is 3 % wider than the odometry believes (worn tyres, the
 // casters' scrub), and the gyro has a 0.003 rad/s bias and 0.0035 rad/s noise at 100 Hz.
@@ -33,18 +50,8 @@ Result Drive(bool use_gyro) {
       left += (v - w * true_track / 2) * 0.01 / r;
       right += (v + w * true_track / 2) * 0.01 / r;
     }
-    msgs::Imu imu;
-    imu.stamp = Time::FromSeconds(t);
-    imu.angular_velocity_radps.z() = w + 0.003 + random.Normal(0, 0.0035);
-    odometry.AddImu(imu);
-    if (k % 2 == 0) {
-      msgs::WheelTicks ticks;
-      ticks.stamp = Time::FromSeconds(t);
-      ticks.left_ticks = static_cast<int64_t>(std::floor(left / (2 * M_PI) * cpr));
-      ticks.right_ticks = static_cast<int64_t>(std::floor(right / (2 * M_PI) * cpr));
-      ticks.ticks_per_revolution = static_cast<int32_t>(cpr);
-      odometry.AddTicks(ticks);
-    }
+    odometry.AddImu(GyroAt(t, w + 0.003 + random.Normal(0, 0.0035)));
+    if (k % 2 == 0) odometry.AddTicks(TicksAt(t, left, right, cpr));
   }
   return {std::abs(WrapAngle(odometry.pose().rotation() - truth.rotation())),
           (odometry.pose().translation() - truth.translation()).norm(), odometry.gyro_bias_radps()};
@@ -75,16 +82,9 @@ TEST(WheelGyroOdometry, AWheelSpinningIsFlaggedAndTheGyroHoldsTheHeading) {
     const double v = t < 1.0 ? 0.0 : 1.0;
     left += v * (spin ? 1.6 : 1.0) * 0.01 / r;
     right += v * 0.01 / r;
-    msgs::Imu imu;
-    imu.stamp = Time::FromSeconds(t);
-    odometry.AddImu(imu);  // the chair does not turn
+    odometry.AddImu(GyroAt(t, 0.0));  // the chair does not turn
     if (k % 2 == 0) {
-      msgs::WheelTicks ticks;
-      ticks.stamp = Time::FromSeconds(t);
-      ticks.left_ticks = static_cast<int64_t>(std::floor(left / (2 * M_PI) * cpr));
-      ticks.right_ticks = static_cast<int64_t>(std::floor(right / (2 * M_PI) * cpr));
-      ticks.ticks_per_revolution = static_cast<int32_t>(cpr);
-      const std::optional<OdometryStep> step = odometry.AddTicks(ticks);
+      const std::optional<OdometryStep> step = odometry.AddTicks(TicksAt(t, left, right, cpr));
       if (step && step->slipping) {
         ++slipping;
         EXPECT_TRUE(step->gyro);
@@ -119,21 +119,15 @@ TEST(WheelGyroOdometry, TheOtherWheelAndTheGyroBridgeAStuckEncoder) {
         left += (v - w * b / 2) * 0.01 / r;
         right += (v + w * b / 2) * 0.01 / r;
       }
-      msgs::Imu imu;
-      imu.stamp = Time::FromSeconds(t);
-      imu.angular_velocity_radps.z() = w;
-      odometry.AddImu(imu);
+      odometry.AddImu(GyroAt(t, w));
       if (k % 2 != 0) continue;
-      msgs::WheelTicks ticks;
-      ticks.stamp = Time::FromSeconds(t);
-      const int64_t raw_left = static_cast<int64_t>(std::floor(left / (2 * M_PI) * cpr));
+      msgs::WheelTicks ticks = TicksAt(t, left, right, cpr);
+      const int64_t raw_left = ticks.left_ticks;
       const bool stuck = (t >= 5.0 && t < 10.0) || (t >= 22.0 && t < 25.0);
       if (stuck && !was_stuck) stuck_at = raw_left;
       if (!stuck && was_stuck) lost += raw_left - stuck_at;
       was_stuck = stuck;
       ticks.left_ticks = (stuck ? stuck_at : raw_left) - lost;
-      ticks.right_ticks = static_cast<int64_t>(std::floor(right / (2 * M_PI) * cpr));
-      ticks.ticks_per_revolution = static_cast<int32_t>(cpr);
       odometry.AddTicks(ticks);
     }
     *bridged = odometry.stuck_encoder_steps();
