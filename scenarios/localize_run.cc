@@ -112,7 +112,7 @@ using UpdateFn = std::function<void(const std::vector<localization::PoleMeasurem
 // The chair's sensors (sections 5.1-5.3): gyrodometry from the encoders and the IMU, the nodding
 // lidar's sweeps registered on it, the poles segmented in each sweep, handed to `update` at the
 // odometry's latest time.
-void RunChairLog(const io::LogReader& log, const LocalizeOptions& o, localization::PoleParticleFilter& filter,
+void RunChairLog(const io::LogReader& log, const LocalizeOptions& o, SensorFaults& faults, localization::PoleParticleFilter& filter,
                  const std::function<Rigid2d(Time)>& start_pose, const Eigen::Matrix3d& start_covariance,
                  const UpdateFn& update, LocalizeResult* r, const std::function<void(double, double)>& progress) {
   localization::WheelGyroOdometryConfig odometry_config = OdometryConfig(log);
@@ -133,7 +133,6 @@ void RunChairLog(const io::LogReader& log, const LocalizeOptions& o, localizatio
     update(z, odom.At(now).inverse() * odom.At(sweep.stamp), now);
   };
   const Time start = log.start_time(), end = log.end_time();
-  SensorFaults faults(o.config.faults, start);
   io::LogCursor cursor = log.Merge({"wheel_ticks", "imu", "servo", "lidar_nodding"});
   int64_t count = 0;
   while (std::optional<io::LogRecord> rec = cursor.Next()) {
@@ -220,7 +219,7 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
   }
   if (range_bearing && !o.config.faults.empty())
     throw InputError(fmt::format("{}: faults act on a chair log's sensor streams; this is a range-bearing log", file));
-  SensorFaults(o.config.faults, log.start_time());  // throws naming a bad fault before any work
+  SensorFaults faults(o.config.faults, log.start_time());  // throws naming a bad fault before any work
 
   // The map, checked against the log's world, thinned to the landmark fraction.
   std::string map_file;
@@ -310,7 +309,7 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
       if (progress && ++count % 500 == 0) progress((t - start).seconds(), (end - start).seconds());
     }
   } else {
-    RunChairLog(log, o, filter, start_pose, start_covariance, update, &r, progress);
+    RunChairLog(log, o, faults, filter, start_pose, start_covariance, update, &r, progress);
   }
   if (r.trajectory.empty()) throw InputError(file + ": no observation could be localized (no servo readings or scans?)");
   double ms_sum = 0;

@@ -42,13 +42,13 @@ std::string Wheel(const std::string& joint, const Eigen::Vector3d& pos, double r
 // (slide at 0) the springs carry `caster_load_share` of the weight, and they give 4 cm before the
 // caster meets its stop, so a dip or a bump moves load between casters and drive wheels instead
 // of lifting the drive wheels off. Frictionless (condim 1): a swivel caster rolls any way.
-std::string Casters(const robot::BaseSpec& b, double mass_kg) {
+std::string Casters(const robot::BaseSpec& b) {
   constexpr double kGravity = 9.81, kCasterMass = 0.5, kTravel = 0.04;
   const double k = b.caster_stiffness_npm;
-  const double preload = b.caster_load_share * mass_kg * kGravity / 4;  // N per caster
+  const double preload = b.caster_load_share * b.mass_kg * kGravity / 4;  // N per caster
   const double squeeze = preload / k;                                   // spring compression at rest (m)
   // Near-critical damping of the chair's quarter mass on the spring.
-  const double damping = 2.0 * std::sqrt(k * mass_kg / 4);
+  const double damping = 2.0 * std::sqrt(k * b.mass_kg / 4);
   std::string w;
   const double half_track = b.track_width_m / 2;
   for (double x : {b.caster_offset_m, -b.caster_offset_m}) {
@@ -102,7 +102,7 @@ worlds::MjcfAdditions RobotMjcf(const robot::RobotSpec& spec, const Rigid3d& map
   if (!tricycle) {
     w += Wheel("robot_left_wheel", {0, half_track, r}, r, wheel_mass, b.tire_friction, "      ");
     w += Wheel("robot_right_wheel", {0, -half_track, r}, r, wheel_mass, b.tire_friction, "      ");
-    w += Casters(b, chassis_mass + wheels * wheel_mass);
+    w += Casters(b);
   } else {
     w += Wheel("robot_rear_left_wheel", {0, half_track, r}, r, wheel_mass, b.tire_friction, "      ");
     w += Wheel("robot_rear_right_wheel", {0, -half_track, r}, r, wheel_mass, b.tire_friction, "      ");

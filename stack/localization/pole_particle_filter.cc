@@ -29,8 +29,7 @@ void PoleParticleFilter::Initialize(const Rigid2d& pose, const Eigen::Matrix3d& 
   health_ = {};
   miss_streak_ = 0;
   odometry_ = Rigid2d();
-  since_fix_.clear();
-  since_fix_m_ = 0.0;
+  ForgetSinceFix();
 }
 
 void PoleParticleFilter::Predict(double v_mps, double omega_radps, double dt_s, bool slipping) {
@@ -195,8 +194,7 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   health_.lost = unexplained_observations && map_unseen && expected_sum >= config_.lost_min_expected;
 
   if (health_.associated > 0 && !health_.lost) {
-    since_fix_.clear();
-    since_fix_m_ = 0.0;
+    ForgetSinceFix();
   } else if (!usable.empty() && (since_fix_.empty() || (since_fix_.back().odometry.inverse() * odometry_).translation().norm() >=
                                                            config_.recovery_scan_spacing_m)) {
     Scan scan{odometry_, base_from_sensor, {}};
@@ -209,8 +207,7 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   if (stuck && map_unseen_for_recovery && since_fix_m_ >= config_.recovery_min_travel_m && !near_misses.empty() &&
       config_.recovery_fraction > 0.0 && Reanchor(near_misses, base_from_sensor)) {
     miss_streak_ = 0;
-    since_fix_.clear();
-    since_fix_m_ = 0.0;
+    ForgetSinceFix();
     ++health_.recoveries;
   }
   if (!usable.empty() &&
@@ -219,6 +216,11 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   const Eigen::Matrix3d cov = PoseCovariance();
   health_.spread_m = std::sqrt(std::max(0.0, cov(0, 0) + cov(1, 1)));
   return health_;
+}
+
+void PoleParticleFilter::ForgetSinceFix() {
+  since_fix_.clear();
+  since_fix_m_ = 0.0;
 }
 
 bool PoleParticleFilter::InView(const Rigid2d& sensor, const Eigen::Vector3d& landmark) const {

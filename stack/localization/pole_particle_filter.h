@@ -187,6 +187,7 @@ class PoleParticleFilter {
   // Tests the re-anchoring hypotheses the near misses give; if one passes, redraws the least
   // likely particles around it and returns true.
   bool Reanchor(const std::vector<std::pair<const PoleMeasurement*, int>>& near_misses, const Rigid2d& base_from_sensor);
+  void ForgetSinceFix();  // at a fix (or a start): no scans and no distance since it
   // Whether a landmark [x, y, s] is expected in view of the sensor (expected_range_m, field_of_view_rad).
   bool InView(const Rigid2d& sensor, const Eigen::Vector3d& landmark) const;
   // How well a pose explains the scans since the last fix, seen from the poses the odometry

@@ -48,7 +48,7 @@ std::optional<OdometryStep> WheelGyroOdometry::AddTicks(const msgs::WheelTicks& 
   const double encoder_rate = raw_encoder_rate / track_scale_;
   const bool gyro = config_.use_gyro && n > 0;
   const double gyro_rate = gyro ? sum / n - bias_ : 0.0;
-  bool slipping = gyro && moving && std::abs(encoder_rate - gyro_rate) > config_.slip_threshold_radps;
+  const bool slipping = gyro && moving && std::abs(encoder_rate - gyro_rate) > config_.slip_threshold_radps;
   if (moving && gyro && dt > 0 && !slipping) {
     if (config_.moving_bias_time_constant_s > 0 && std::abs(encoder_rate) < config_.straight_max_turn_radps)
       bias_ += std::min(1.0, dt / config_.moving_bias_time_constant_s) * (sum / n - encoder_rate - bias_);
@@ -56,22 +56,21 @@ std::optional<OdometryStep> WheelGyroOdometry::AddTicks(const msgs::WheelTicks& 
       track_scale_ += std::min(1.0, dt / config_.track_time_constant_s) * (raw_encoder_rate / gyro_rate - track_scale_);
   }
   if (dt > 0) {
-    const int64_t stuck_before = stuck_encoder_steps_;
     step.v_mps = (dl + dr) / 2.0 / dt;
     // One encoder still while the other rolls and the gyro disagrees: a stuck encoder (a wheel in
     // contact moving the chair a few millimetres turns a 4096-count encoder). The moving wheel
     // and the gyro give the speed, as good as the odometry without a fault.
     const double stuck_min_m = config_.stuck_encoder_min_m;
-    if (slipping && stuck_min_m > 0 && ((dl == 0.0 && std::abs(dr) >= stuck_min_m) || (dr == 0.0 && std::abs(dl) >= stuck_min_m))) {
+    const bool stuck = slipping && stuck_min_m > 0 &&
+                       ((dl == 0.0 && std::abs(dr) >= stuck_min_m) || (dr == 0.0 && std::abs(dl) >= stuck_min_m));
+    if (stuck) {
       const double half_track_turn = gyro_rate * config_.track_width_m * track_scale_ / 2.0;
       step.v_mps = dl == 0.0 ? dr / dt - half_track_turn : dl / dt + half_track_turn;
-      slipping = false;
       ++stuck_encoder_steps_;
     }
-    const bool gyro_turn = slipping || stuck_encoder_steps_ > stuck_before;
-    step.slipping = slipping;
-    step.gyro = gyro_turn;
-    step.omega_radps = gyro_turn ? gyro_rate : encoder_rate;
+    step.slipping = slipping && !stuck;
+    step.gyro = slipping;  // a slip or a stuck encoder: the turn comes from the gyro
+    step.omega_radps = slipping ? gyro_rate : encoder_rate;
     pose_ = DriveArc(pose_, step.v_mps, step.omega_radps, dt);
   }
   last_ = ticks;
