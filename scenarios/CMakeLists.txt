@@ -14,5 +14,5 @@ sws_library(scenarios_run
   DEPS scenarios_localize scenarios_record stack_mapping worlds fmt::fmt nlohmann_json::nlohmann_json)
 
 sws_test(scenarios_test
-  SOURCES sensor_faults_test.cc
-  DEPS scenarios_localize)
+  SOURCES record_run_test.cc scenario_spec_test.cc sensor_faults_test.cc
+  DEPS scenarios_run scenarios_localize)

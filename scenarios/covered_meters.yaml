@@ -5,7 +5,9 @@
 # Run: sws run scenarios/covered_meters.yaml --out out/covered_meters
 name: covered_meters
 description: ten parking meters bagged after mapping, one loop each way, 100 % and 50 % of the landmarks
-world: lehigh_loop
+world:
+  spec: lehigh_loop
+  seeds: [1]
 map:
   source: pipeline
   trike_seed: 1

@@ -5,7 +5,9 @@
 # Run: sws run scenarios/crowd_occlusion.yaml --out out/crowd_occlusion
 name: crowd_occlusion
 description: the chair among 40 standing and 120 walking pedestrians, one loop each way
-world: lehigh_loop
+world:
+  spec: lehigh_loop
+  seeds: [1]
 map:
   source: pipeline
   trike_seed: 1

@@ -4,7 +4,9 @@
 # Run: sws run scenarios/false_positives.yaml --out out/false_positives
 name: false_positives
 description: the mapped map plus 15 % false landmarks at pole-like distractors, one loop each way
-world: lehigh_loop
+world:
+  spec: lehigh_loop
+  seeds: [1]
 map:
   source: pipeline
   trike_seed: 1

@@ -6,7 +6,9 @@
 # Run: sws run scenarios/gps_triangle.yaml --out out/gps_triangle
 name: gps_triangle
 description: the chair's GPS alone against landmark localization on the Fig. 2 triangle, three laps
-world: gps_triangle
+world:
+  spec: gps_triangle
+  seeds: [1]
 map:
   source: ground_truth
 drive:

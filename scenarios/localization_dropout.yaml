@@ -5,7 +5,9 @@
 # Run: sws run scenarios/localization_dropout.yaml --out out/dropout
 name: localization_dropout
 description: 1D localization error with 100, 75, 50 and 25 % of the mapped landmarks (Fig. 16)
-world: lehigh_loop
+world:
+  spec: lehigh_loop
+  seeds: [1]
 map:
   source: pipeline
   trike_seed: 1

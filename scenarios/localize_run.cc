@@ -175,6 +175,14 @@ std::vector<Eigen::Vector2d> TruePoles(const io::LogReader& log) {
   return poles;
 }
 
+// The seeds that made the log: its world's and its recording's (sensor noise, the driver), beside
+// the localization's own "seed".
+void AddSeeds(const io::LogReader& log, const mapping::MapIdentity& world, ordered_json* metrics) {
+  (*metrics)["world_seed"] = world.world_seed ? ordered_json(*world.world_seed) : ordered_json(nullptr);
+  const std::optional<std::string> drive_seed = log.Metadata("seed");
+  (*metrics)["drive_seed"] = drive_seed ? ordered_json(std::stoull(*drive_seed)) : ordered_json(nullptr);
+}
+
 }  // namespace
 
 // TUM trajectory format (timestamp x y z qx qy qz qw), readable by evo.
@@ -236,6 +244,8 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
   } else {
     throw InputError("--map: a chair log needs a map folder (landmarks.geojson)");
   }
+  const mapping::MapIdentity log_world = mapping::WorldOfLog(log);
+  mapping::CheckSameWorld(map.identity, map_file, log_world, file);
   const GeoOrigin origin = LogOrigin(log);
   if (std::abs(map.origin.latitude_deg - origin.latitude_deg) > 1e-7 ||
       std::abs(map.origin.longitude_deg - origin.longitude_deg) > 1e-7)
@@ -321,6 +331,7 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
                  {"updates", update_ms.size()},      {"map_landmarks", r.map_landmarks},
                  {"used_landmarks", r.used_landmarks}, {"landmark_fraction", o.landmark_fraction},
                  {"particles", o.config.filter.particles}, {"seed", o.seed}, {"ground_truth", false}};
+    AddSeeds(log, log_world, &r.metrics);
     return r;
   }
 
@@ -433,6 +444,7 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
                {"landmark_fraction", o.landmark_fraction},
                {"particles", o.config.filter.particles},
                {"seed", o.seed}};
+  AddSeeds(log, log_world, &r.metrics);
   return r;
 }
 

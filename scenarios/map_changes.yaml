@@ -5,7 +5,9 @@
 # Run: sws run scenarios/map_changes.yaml --out out/map_changes
 name: map_changes
 description: ten trees cut down, ten planted and one swapped 0.5 m after mapping, one loop each way
-world: lehigh_loop
+world:
+  spec: lehigh_loop
+  seeds: [1]
 map:
   source: pipeline
   trike_seed: 1

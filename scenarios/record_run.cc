@@ -15,15 +15,15 @@
 namespace sws::scenarios {
 
 nlohmann::ordered_json RecordResult::ToJson() const {
-  return {{"sim_s", sim_s},        {"wall_s", wall_s}, {"real_time_factor", real_time_factor},
+  return {{"world_seed", world_seed}, {"sim_s", sim_s},        {"wall_s", wall_s}, {"real_time_factor", real_time_factor},
           {"distance_m", distance_m}, {"bytes", bytes},   {"messages", messages}, {"collisions", collisions},
           {"pedestrian_contacts", pedestrian_contacts}};
 }
 
 RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, double)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
-  const worlds::World world =
-      o.world_spec ? worlds::GenerateWorld(*o.world_spec, o.world_spec->seed) : worlds::LoadAndGenerateWorld(o.world_file);
+  const worlds::WorldSpec loaded = o.world_spec ? *o.world_spec : worlds::LoadWorldSpec(o.world_file);
+  const worlds::World world = worlds::GenerateWorld(loaded, o.world_seed.value_or(loaded.seed));
   const worlds::WorldSpec& spec = world.spec;
   robot::RobotSpec robot = robot::LoadRobotSpec(robot::RobotSpecPath(o.robot));
   for (const std::string& off : o.sensors_off) {
@@ -59,7 +59,7 @@ RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, 
   meta.extra = {{"route", o.route},
                 {"laps", std::to_string(o.laps)},
                 {"reverse", o.reverse ? "true" : "false"},
-                {"world_seed", std::to_string(spec.seed)},
+                {"world_seed", std::to_string(world.seed)},
                 {"world_spec", JsonArchive::ToJson(spec).dump()},
                 // The map frame's geographic origin: what turns GPS fixes into map metres.
                 {"map_origin", JsonArchive::ToJson(spec.origin).dump()}};
@@ -74,12 +74,13 @@ RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, 
   const Duration control_period = Duration::Seconds(1.0 / o.control_rate_hz);
   sim::CollisionMonitor collisions(world, robot.base);
   RecordResult result;
+  result.world_seed = world.seed;
   Eigen::Vector3d last = backend.simulation().MapFromBase().translation();
   int64_t ticks = 0;
   while (!driver.done()) {
     if (backend.Now().seconds() > o.max_sim_s) {
-      throw InputError(fmt::format("{} on route '{}' in {}: the drive did not finish within {} s of simulated time (stuck at {:.1f} of {:.1f} m)",
-                                   robot.name, o.route, o.world_file.string(), o.max_sim_s, driver.progress_m(), driver.total_m()));
+      throw InputError(fmt::format("{} on route '{}' in {} (world seed {}, run seed {}): the drive did not finish within {} s of simulated time (stuck at {:.1f} of {:.1f} m)",
+                                   robot.name, o.route, o.world_file.string(), world.seed, o.seed, o.max_sim_s, driver.progress_m(), driver.total_m()));
     }
     const Rigid3d pose = backend.simulation().MapFromBase();
     backend.Base()->Send(driver.Command(pose, backend.Now(), control_period.seconds()));

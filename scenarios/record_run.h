@@ -23,7 +23,8 @@ struct RecordOptions {
   int laps = 1;
   std::vector<std::string> sensors_off;  // lidars or ToF cameras of the robot not to simulate (by name)
   bool reverse = false;
-  uint64_t seed = 1;
+  std::optional<uint64_t> world_seed;  // the world's layout (poles, buildings, walkers); default the spec's
+  uint64_t seed = 1;                   // the run's: sensor noise and the driver
   std::filesystem::path out;
   double max_sim_s = 7200.0;  // safety stop
   double control_rate_hz = 50.0;
@@ -32,6 +33,7 @@ struct RecordOptions {
 };
 
 struct RecordResult {
+  uint64_t world_seed = 0;  // the world driven in
   double sim_s = 0.0;
   double wall_s = 0.0;
   double real_time_factor = 0.0;

@@ -5,11 +5,12 @@
 #include <atomic>
 #include <chrono>
 #include <mutex>
-#include <thread>
 
 #include "scenarios/false_landmarks.h"
 #include "scenarios/record_run.h"
 #include "stack/common/error.h"
+#include "stack/common/parallel_for.h"
+#include "stack/common/rounding.h"
 #include "stack/common/statistics.h"
 #include "stack/io/swslog_reader.h"
 #include "stack/msgs/gps_fix.h"
@@ -27,8 +28,6 @@ namespace sws::scenarios {
 namespace {
 
 using nlohmann::ordered_json;
-
-double Round(double v, double step = 1e-4) { return std::round(v / step) * step; }
 
 // The world's poles as a map with exact positions (map source: ground_truth).
 mapping::LandmarkMap TruthMap(const worlds::World& world) {
@@ -74,69 +73,81 @@ void ScoreGpsAlone(const std::filesystem::path& log_file, const MapFrame& frame,
 
 std::string FractionName(double f) { return fmt::format("f{:03d}", static_cast<int>(std::lround(100 * f))); }
 
-}  // namespace
+// What one world of a scenario gives the localization runs: its map and its drives.
+struct PreparedWorld {
+  uint64_t world_seed = 0;
+  worlds::WorldSpec spec;  // with the world seed
+  mapping::LandmarkMap map;
+  nlohmann::ordered_json map_json;
+  std::vector<std::pair<std::string, std::filesystem::path>> drives;  // name, log
+  std::vector<DriveSummary> drive_summaries;
+};
 
-ScenarioResult RunScenario(const LoadedScenario& scenario, io::OutputDirectory& out, int jobs,
-                           const ScenarioProgress& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
+// One world: its files, the map, the false landmarks and the chair's drives, staged under
+// WorldFolder(world_seed). `progress(units done)` counts 1 per recording or map build.
+PreparedWorld PrepareWorld(const LoadedScenario& scenario, uint64_t world_seed, io::OutputDirectory& out,
+                           const std::function<void(const std::string&, double)>& progress) {
   const ScenarioSpec& s = scenario.spec;
-  const auto report = [&](const std::string& stage, double done, double total) {
-    if (progress) progress(stage, done, total);
-  };
-  const worlds::WorldSpec world_spec = worlds::LoadWorldSpec(scenario.world_file);
-  const worlds::World world = worlds::GenerateWorld(world_spec, world_spec.seed);
-  const MapFrame frame(world_spec.origin);
-  out.Add("world/landmarks.geojson", worlds::LandmarksGeoJson(world).dump(1) + "\n");
-  out.Add("world/route.geojson", worlds::RouteGeoJson(world).dump(1) + "\n");
-  out.Add("world/world.json", worlds::WorldSummary(world).dump(2) + "\n");
-  ScenarioResult result;
+  const std::string dir = WorldFolder(world_seed);
+  PreparedWorld p;
+  p.world_seed = world_seed;
+  const worlds::World world = worlds::GenerateWorld(worlds::LoadWorldSpec(scenario.world_file), world_seed);
+  p.spec = world.spec;
+  const MapFrame frame(p.spec.origin);
+  out.Add(dir + "world/landmarks.geojson", worlds::LandmarksGeoJson(world).dump(1) + "\n");
+  out.Add(dir + "world/route.geojson", worlds::RouteGeoJson(world).dump(1) + "\n");
+  out.Add(dir + "world/world.json", worlds::WorldSummary(world).dump(2) + "\n");
+  double units = 0;
 
   // The map.
-  mapping::LandmarkMap map;
   if (s.map.source == "ground_truth") {
-    map = TruthMap(world);
-    result.map = {{"source", "ground_truth"}, {"landmarks", map.size()}};
+    p.map = TruthMap(world);
+    p.map_json = {{"source", "ground_truth"}, {"landmarks", p.map.size()}};
   } else {
     RecordOptions trike;
     trike.world_file = scenario.world_file;
+    trike.world_spec = p.spec;
     trike.robot = "trike";
     trike.seed = s.map.trike_seed;
-    trike.out = out.StagePath("trike.swslog");
-    RecordRun(trike, [&](double done, double total) { report("record trike lap", done, total); });
-    const std::filesystem::path anchors_file = out.StagePath("world/anchors.yaml");
+    trike.out = out.StagePath(dir + "trike.swslog");
+    RecordRun(trike, [&](double done, double total) { progress("record trike lap", units + done / std::max(total, 1e-9)); });
+    progress("build map", ++units);
+    const std::filesystem::path anchors_file = out.StagePath(dir + "world/anchors.yaml");
     io::WriteFileAtomically(anchors_file, worlds::AnchorsYaml(world, 0.3));
     const io::LogReader log(trike.out);
-    const mapping::MapBuildResult built = mapping::BuildMap(log, mapping::MapBuildConfig{}, mapping::LoadAnchors(anchors_file, frame),
-                                                            [&](const std::string&, double f) { report("build map", f, 1.0); });
-    map = built.v2;
-    out.Add("map/landmarks_v1.geojson", mapping::LandmarkMapGeoJson(frame, built.v1, "landmark_map_v1").dump(1) + "\n");
-    out.Add("map/landmarks.geojson", mapping::LandmarkMapGeoJson(frame, built.v2, "landmark_map_v2").dump(1) + "\n");
-    out.Add("map/route.geojson", mapping::RouteGeoJson(frame, built.route).dump(1) + "\n");
+    const mapping::MapBuildResult built = mapping::BuildMap(log, mapping::MapBuildConfig{}, mapping::LoadAnchors(anchors_file, frame).anchors,
+                                                            [&](const std::string&, double f) { progress("build map", units + f); });
+    progress("build map", ++units);
+    p.map = built.v2;
+    const mapping::MapIdentity identity{p.spec.name, world_seed};
+    out.Add(dir + "map/landmarks_v1.geojson", mapping::LandmarkMapGeoJson(frame, built.v1, "landmark_map_v1", identity).dump(1) + "\n");
+    out.Add(dir + "map/landmarks.geojson", mapping::LandmarkMapGeoJson(frame, built.v2, "landmark_map_v2", identity).dump(1) + "\n");
+    out.Add(dir + "map/route.geojson", mapping::RouteGeoJson(frame, built.route).dump(1) + "\n");
     const mapping::LandmarkScore score = mapping::ScoreLandmarks(built.v2, TruthOf(world));
-    result.map = {{"source", "pipeline"}, {"trike_seed", s.map.trike_seed}, {"landmarks", map.size()},
+    p.map_json = {{"source", "pipeline"}, {"trike_seed", s.map.trike_seed}, {"landmarks", p.map.size()},
                   {"score_v2", mapping::ToJson(score)}};
   }
   if (s.localization.false_landmark_fraction > 0) {
-    const size_t before = map.size();
-    map = WithFalseLandmarks(map, world, s.localization.false_landmark_fraction, s.map.trike_seed);
-    result.map["false_landmarks"] = map.size() - before;
-    out.Add("map/landmarks_with_false.geojson", mapping::LandmarkMapGeoJson(frame, map, "landmark_map_v2").dump(1) + "\n");
+    const size_t before = p.map.size();
+    p.map = WithFalseLandmarks(p.map, world, s.localization.false_landmark_fraction, s.map.trike_seed);
+    p.map_json["false_landmarks"] = p.map.size() - before;
+    out.Add(dir + "map/landmarks_with_false.geojson",
+            mapping::LandmarkMapGeoJson(frame, p.map, "landmark_map_v2", {p.spec.name, world_seed}).dump(1) + "\n");
   }
 
   // The chair's drives, in the world as changed since the map was made.
-  std::optional<worlds::WorldSpec> drive_world;
+  worlds::WorldSpec drive_world = p.spec;
   if (s.drive.world_changes.Any()) {
-    drive_world = s.drive.world_changes.AppliedTo(world_spec);
+    drive_world = s.drive.world_changes.AppliedTo(p.spec);
     worlds::World changed;
     try {
-      changed = worlds::GenerateWorld(*drive_world, drive_world->seed);
+      changed = worlds::GenerateWorld(drive_world, world_seed);
     } catch (const InputError& e) {
       throw InputError(fmt::format("{}: drive.world_changes: {}", scenario.file.string(), e.what()));
     }
-    out.Add("world_driven/landmarks.geojson", worlds::LandmarksGeoJson(changed).dump(1) + "\n");
-    out.Add("world_driven/world.json", worlds::WorldSummary(changed).dump(2) + "\n");
+    out.Add(dir + "world_driven/landmarks.geojson", worlds::LandmarksGeoJson(changed).dump(1) + "\n");
+    out.Add(dir + "world_driven/world.json", worlds::WorldSummary(changed).dump(2) + "\n");
   }
-  std::vector<std::pair<std::string, std::filesystem::path>> drives;
   for (size_t i = 0; i < s.drive.directions.size(); ++i) {
     RecordOptions chair;
     chair.world_file = scenario.world_file;
@@ -149,111 +160,220 @@ ScenarioResult RunScenario(const LoadedScenario& scenario, io::OutputDirectory& 
     chair.sensors_off = s.drive.sensors_off;
     chair.max_sim_s = std::max(chair.max_sim_s, 1500.0 * s.drive.laps);
     const std::string name = fmt::format("drive_{}_{}", i + 1, s.drive.directions[i]);
-    chair.out = out.StagePath("drives/" + name + ".swslog");
-    const RecordResult r = RecordRun(chair, [&](double done, double total) {
-      report(fmt::format("record {} ({}/{})", name, i + 1, s.drive.directions.size()), done, total);
+    chair.out = out.StagePath(dir + "drives/" + name + ".swslog");
+    const std::string stage = fmt::format("record {} ({}/{})", name, i + 1, s.drive.directions.size());
+    const RecordResult r = RecordRun(chair, [&](double done, double total) { progress(stage, units + done / std::max(total, 1e-9)); });
+    progress(stage, ++units);
+    p.drives.push_back({name, chair.out});
+    p.drive_summaries.push_back({world_seed, name, r.distance_m, {}, {}, {}});
+    ScoreGpsAlone(chair.out, frame, &p.drive_summaries.back());
+  }
+  return p;
+}
+
+// Recordings and map builds of one world, the units PrepareWorld reports.
+double PrepareUnits(const ScenarioSpec& s) {
+  return (s.map.source == "pipeline" ? 2.0 : 0.0) + static_cast<double>(s.drive.directions.size());
+}
+
+// The runs of one fraction (and one world, when `world_seed` is set), summarized.
+FractionSummary Summarize(const std::vector<ScenarioRun>& runs, double fraction, std::optional<uint64_t> world_seed) {
+  FractionSummary sum;
+  sum.world_seed = world_seed;
+  sum.landmark_fraction = fraction;
+  for (const ScenarioRun& run : runs) {
+    if (run.landmark_fraction != fraction || (world_seed && run.world_seed != *world_seed)) continue;
+    ++sum.runs;
+    sum.one_d_errors_m.insert(sum.one_d_errors_m.end(), run.one_d_errors_m.begin(), run.one_d_errors_m.end());
+    sum.rmse_m += run.metrics["rmse_m"].get<double>();
+    sum.max_error_m = std::max(sum.max_error_m, run.metrics["max_error_m"].get<double>());
+    sum.lost_events += run.metrics["lost_events"].get<int>();
+    sum.failures_flagged_lost += run.metrics["failures_flagged_lost"].get<int>();
+    sum.lost_while_accurate_s += run.metrics["lost_while_accurate_s"].get<double>();
+    sum.drive_s += run.metrics["duration_s"].get<double>();
+    const int failures = run.metrics["localization_failures"].get<int>();
+    sum.localization_failures += failures;
+    sum.runs_without_failure += failures == 0;
+  }
+  sum.rmse_m /= std::max(1, sum.runs);
+  if (!sum.one_d_errors_m.empty()) {
+    sum.median_1d_m = Median(sum.one_d_errors_m);
+    sum.p95_1d_m = Quantile(sum.one_d_errors_m, 0.95);
+    sum.max_1d_m = *std::max_element(sum.one_d_errors_m.begin(), sum.one_d_errors_m.end());
+  }
+  return sum;
+}
+
+// "lehigh_loop, world seed 3" or "lehigh_loop, 10 world seeds (1001-1010)".
+std::string WorldsName(const LoadedScenario& scenario) {
+  const std::vector<uint64_t>& seeds = scenario.world_seeds;
+  const std::string name = scenario.world_file.stem().string();
+  if (seeds.size() == 1) return fmt::format("{}, world seed {}", name, seeds[0]);
+  bool consecutive = true;
+  for (size_t i = 1; i < seeds.size(); ++i) consecutive = consecutive && seeds[i] == seeds[i - 1] + 1;
+  std::string list;
+  if (consecutive) {
+    list = fmt::format("{}-{}", seeds.front(), seeds.back());
+  } else {
+    for (uint64_t w : seeds) list += (list.empty() ? "" : ", ") + std::to_string(w);
+  }
+  return fmt::format("{}, {} world seeds ({})", name, seeds.size(), list);
+}
+
+}  // namespace
+
+std::string WorldFolder(uint64_t world_seed) { return fmt::format("world_seed_{}/", world_seed); }
+
+ScenarioResult RunScenario(const LoadedScenario& scenario, io::OutputDirectory& out, int jobs,
+                           const ScenarioProgress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ScenarioSpec& s = scenario.spec;
+  std::mutex mutex;
+  const auto report = [&](const std::string& stage, double done, double total) {
+    if (progress) progress(stage, done, total);
+  };
+  ScenarioResult result;
+
+  // Every world, `jobs` at a time: its map and its drives. One world shows its stages; several
+  // show one bar over all their recordings and map builds.
+  const size_t world_count = scenario.world_seeds.size();
+  std::vector<PreparedWorld> prepared(world_count);
+  std::vector<double> units_done(world_count, 0.0);
+  const double units_total = PrepareUnits(s) * static_cast<double>(world_count);
+  RunInParallel(world_count, jobs, [&](size_t w) {
+    prepared[w] = PrepareWorld(scenario, scenario.world_seeds[w], out, [&](const std::string& stage, double units) {
+      const std::lock_guard lock(mutex);
+      units_done[w] = units;
+      double sum = 0;
+      for (double u : units_done) sum += u;
+      if (world_count == 1) {
+        report(stage, units, PrepareUnits(s));
+      } else {
+        report(fmt::format("record and map {} worlds", world_count), sum, units_total);
+      }
     });
-    result.drive_m += r.distance_m;
-    drives.push_back({name, chair.out});
-    result.drives.push_back({name, r.distance_m, {}, {}, {}});
-    ScoreGpsAlone(chair.out, frame, &result.drives.back());
+  });
+  for (const PreparedWorld& p : prepared) {
+    result.worlds.push_back({p.world_seed, p.map_json});
+    for (const DriveSummary& d : p.drive_summaries) {
+      result.drive_m += d.distance_m;
+      result.drives.push_back(d);
+    }
   }
 
   // Every drive at every fraction and seed, `jobs` at a time; results in a fixed order.
-  for (const auto& [name, file] : drives)
-    for (double f : s.localization.landmark_fractions)
-      for (uint64_t seed : s.localization.seeds) result.runs.push_back({name, f, seed, {}, {}, {}});
-  std::vector<std::string> tums(result.runs.size()), healths(result.runs.size());
-  std::atomic<size_t> next{0}, done{0};
-  std::mutex mutex;
-  std::exception_ptr failure;
-  const auto worker = [&] {
-    for (size_t k; (k = next++) < result.runs.size();) {
-      ScenarioRun& run = result.runs[k];
-      try {
-        LocalizeOptions o;
-        for (const auto& [name, file] : drives)
-          if (name == run.drive) o.log_file = file;
-        o.map_dir = scenario.file;  // named in messages
-        o.map = mapping::LandmarkMapFile{world_spec.origin, map};
-        o.landmark_fraction = run.landmark_fraction;
-        o.seed = run.seed;
-        o.config = s.localization.config;
-        const LocalizeResult r = LocalizeRun(o);
-        run.metrics = r.metrics;
-        run.one_d_errors_m = r.one_d_errors_m;
-        for (const LocalizedPose& p : r.trajectory) run.estimate_xy.push_back(p.map_from_base.translation());
-        tums[k] = TrajectoryTum(r.trajectory);
-        healths[k] = HealthCsv(r.trajectory);
-      } catch (...) {
-        const std::lock_guard lock(mutex);
-        if (!failure) failure = std::current_exception();
-      }
-      report("localize", static_cast<double>(++done), static_cast<double>(result.runs.size()));
-    }
+  struct RunInput {
+    const PreparedWorld* world;
+    std::filesystem::path log;
   };
-  std::vector<std::thread> threads;
-  for (int j = 0; j < std::max(1, jobs); ++j) threads.emplace_back(worker);
-  for (std::thread& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
+  std::vector<RunInput> inputs;
+  for (const PreparedWorld& p : prepared)
+    for (const auto& [name, file] : p.drives)
+      for (double f : s.localization.landmark_fractions)
+        for (uint64_t seed : s.localization.seeds) {
+          result.runs.push_back({p.world_seed, name, f, seed, {}, {}, {}});
+          inputs.push_back({&p, file});
+        }
+  std::vector<std::string> tums(result.runs.size()), healths(result.runs.size());
+  std::atomic<size_t> done{0};
+  RunInParallel(result.runs.size(), jobs, [&](size_t k) {
+    ScenarioRun& run = result.runs[k];
+    LocalizeOptions o;
+    o.log_file = inputs[k].log;
+    o.map_dir = scenario.file;  // named in messages
+    o.map = mapping::LandmarkMapFile{inputs[k].world->spec.origin, inputs[k].world->map,
+                                     mapping::MapIdentity{inputs[k].world->spec.name, inputs[k].world->world_seed}};
+    o.landmark_fraction = run.landmark_fraction;
+    o.seed = run.seed;
+    o.config = s.localization.config;
+    const LocalizeResult r = LocalizeRun(o);
+    run.metrics = r.metrics;
+    run.one_d_errors_m = r.one_d_errors_m;
+    for (const LocalizedPose& p : r.trajectory) run.estimate_xy.push_back(p.map_from_base.translation());
+    tums[k] = TrajectoryTum(r.trajectory);
+    healths[k] = HealthCsv(r.trajectory);
+    report("localize", static_cast<double>(++done), static_cast<double>(result.runs.size()));
+  });
   for (size_t k = 0; k < result.runs.size(); ++k) {
     const ScenarioRun& run = result.runs[k];
-    const std::string dir = fmt::format("runs/{}_{}_s{}/", run.drive, FractionName(run.landmark_fraction), run.seed);
+    const std::string dir =
+        fmt::format("{}runs/{}_{}_s{}/", WorldFolder(run.world_seed), run.drive, FractionName(run.landmark_fraction), run.seed);
     out.Add(dir + "trajectory.tum", tums[k]);
     out.Add(dir + "health.csv", healths[k]);
   }
 
-  // Per fraction, pooled over drives and seeds.
-  for (double f : s.localization.landmark_fractions) {
-    FractionSummary sum;
-    sum.landmark_fraction = f;
-    for (const ScenarioRun& run : result.runs) {
-      if (run.landmark_fraction != f) continue;
-      ++sum.runs;
-      sum.one_d_errors_m.insert(sum.one_d_errors_m.end(), run.one_d_errors_m.begin(), run.one_d_errors_m.end());
-      sum.rmse_m += run.metrics["rmse_m"].get<double>();
-      sum.max_error_m = std::max(sum.max_error_m, run.metrics["max_error_m"].get<double>());
-      sum.lost_events += run.metrics["lost_events"].get<int>();
-      sum.failures_flagged_lost += run.metrics["failures_flagged_lost"].get<int>();
-      sum.lost_while_accurate_s += run.metrics["lost_while_accurate_s"].get<double>();
-      sum.drive_s += run.metrics["duration_s"].get<double>();
-      const int failures = run.metrics["localization_failures"].get<int>();
-      sum.localization_failures += failures;
-      sum.runs_without_failure += failures == 0;
-    }
-    sum.rmse_m /= std::max(1, sum.runs);
-    if (!sum.one_d_errors_m.empty()) {
-      sum.median_1d_m = Median(sum.one_d_errors_m);
-      sum.p95_1d_m = Quantile(sum.one_d_errors_m, 0.95);
-      sum.max_1d_m = *std::max_element(sum.one_d_errors_m.begin(), sum.one_d_errors_m.end());
-    }
-    result.by_fraction.push_back(sum);
-  }
+  // Per world and fraction, and per fraction over the worlds, pooled over drives and seeds.
+  for (uint64_t w : scenario.world_seeds)
+    for (double f : s.localization.landmark_fractions) result.by_world_fraction.push_back(Summarize(result.runs, f, w));
+  for (double f : s.localization.landmark_fractions) result.by_fraction.push_back(Summarize(result.runs, f, std::nullopt));
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
 
 std::string ScenarioTable(const LoadedScenario& scenario, const ScenarioResult& result) {
-  const int false_landmarks = result.map.value("false_landmarks", 0);
-  std::string t = fmt::format("scenario {}: {} drive(s), {:.0f} m; map: {} ({} landmarks{})\n\n", scenario.spec.name,
-                              scenario.spec.drive.directions.size(), result.drive_m, result.map["source"].get<std::string>(),
-                              result.map["landmarks"].get<int>(),
-                              false_landmarks > 0 ? fmt::format(" + {} false", false_landmarks) : "");
-  t += "| landmarks | runs | 1D median | 1D p95 | 1D max | RMSE (mean) | max error | failures (lost flag up) | runs without failure | lost on an accurate pose |\n";
-  t += "|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const FractionSummary& f : result.by_fraction)
-    t += fmt::format("| {:.0f} % | {} | {:.3f} m | {:.3f} m | {:.3f} m | {:.3f} m | {:.2f} m | {} ({}) | {} of {} | {:.1f} % of the time |\n",
-                     100 * f.landmark_fraction, f.runs, f.median_1d_m, f.p95_1d_m, f.max_1d_m, f.rmse_m, f.max_error_m,
-                     f.localization_failures, f.failures_flagged_lost, f.runs_without_failure, f.runs,
-                     f.drive_s > 0 ? 100 * f.lost_while_accurate_s / f.drive_s : 0.0);
+  const ScenarioSpec& s = scenario.spec;
+  std::string t = fmt::format("scenario {}: {}; {} drive(s) per world, {:.0f} m in all\n", s.name, WorldsName(scenario),
+                              s.drive.directions.size(), result.drive_m);
+  for (const ScenarioWorldResult& w : result.worlds) {
+    const int false_landmarks = w.map.value("false_landmarks", 0);
+    std::string score;
+    if (w.map.contains("score_v2")) {
+      const auto& v = w.map["score_v2"];
+      score = fmt::format(": recall {:.3f}, precision {:.3f}, mean error {:.3f} m", v["recall"].get<double>(),
+                          v["precision"].get<double>(), v["mean_error_m"].get<double>());
+    }
+    t += fmt::format("map of world seed {}: {} ({} landmarks{}){}\n", w.world_seed, w.map["source"].get<std::string>(),
+                     w.map["landmarks"].get<int>(), false_landmarks > 0 ? fmt::format(" + {} false", false_landmarks) : "", score);
+  }
+  const auto table = [](const std::vector<FractionSummary>& rows, bool per_world) {
+    std::string out = per_world ? "| world seed " : "";
+    out += "| landmarks | runs | 1D median | 1D p95 | 1D max | RMSE (mean) | max error | failures (lost flag up) | runs without failure | lost on an accurate pose |\n";
+    out += per_world ? "|---" : "";
+    out += "|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const FractionSummary& f : rows) {
+      if (per_world) out += fmt::format("| {} ", *f.world_seed);
+      out += fmt::format("| {:.0f} % | {} | {:.3f} m | {:.3f} m | {:.3f} m | {:.3f} m | {:.2f} m | {} ({}) | {} of {} | {:.1f} % of the time |\n",
+                         100 * f.landmark_fraction, f.runs, f.median_1d_m, f.p95_1d_m, f.max_1d_m, f.rmse_m, f.max_error_m,
+                         f.localization_failures, f.failures_flagged_lost, f.runs_without_failure, f.runs,
+                         f.drive_s > 0 ? 100 * f.lost_while_accurate_s / f.drive_s : 0.0);
+    }
+    return out;
+  };
+  if (result.worlds.size() > 1) t += "\nPer world:\n\n" + table(result.by_world_fraction, true);
+  t += fmt::format("\n{}:\n\n", result.worlds.size() > 1 ? "Over every world" : "The runs");
+  t += table(result.by_fraction, false);
   t += "\nA failure: the position error above 0.5 m for 3 s or more (docs/localization.md).\n";
   for (const DriveSummary& d : result.drives)
     if (!d.gps_errors_m.empty())
-      t += fmt::format("GPS alone on {} ({:.0f} m, {} fixes): RMSE {:.2f} m, median {:.2f} m, p95 {:.2f} m, max {:.2f} m\n", d.name,
-                       d.distance_m, d.gps_errors_m.size(), RootMeanSquare(d.gps_errors_m), Median(d.gps_errors_m),
-                       Quantile(d.gps_errors_m, 0.95), *std::max_element(d.gps_errors_m.begin(), d.gps_errors_m.end()));
+      t += fmt::format("GPS alone on {} in world seed {} ({:.0f} m, {} fixes): RMSE {:.2f} m, median {:.2f} m, p95 {:.2f} m, max {:.2f} m\n",
+                       d.name, d.world_seed, d.distance_m, d.gps_errors_m.size(), RootMeanSquare(d.gps_errors_m),
+                       Median(d.gps_errors_m), Quantile(d.gps_errors_m, 0.95),
+                       *std::max_element(d.gps_errors_m.begin(), d.gps_errors_m.end()));
   return t;
 }
+
+namespace {
+
+ordered_json ToJson(const FractionSummary& f) {
+  ordered_json j = ordered_json::object();
+  if (f.world_seed) j["world_seed"] = *f.world_seed;
+  j["landmark_fraction"] = f.landmark_fraction;
+  j["runs"] = f.runs;
+  j["reference_landmarks"] = f.one_d_errors_m.size();
+  j["median_1d_error_m"] = RoundTo(f.median_1d_m, 1e-4);
+  j["p95_1d_error_m"] = RoundTo(f.p95_1d_m, 1e-4);
+  j["max_1d_error_m"] = RoundTo(f.max_1d_m, 1e-4);
+  j["rmse_m_mean"] = RoundTo(f.rmse_m, 1e-4);
+  j["max_error_m"] = RoundTo(f.max_error_m, 1e-4);
+  j["lost_events"] = f.lost_events;
+  j["localization_failures"] = f.localization_failures;
+  j["failures_flagged_lost"] = f.failures_flagged_lost;
+  j["lost_while_accurate_s"] = RoundTo(f.lost_while_accurate_s, 0.1);
+  j["runs_without_failure"] = f.runs_without_failure;
+  return j;
+}
+
+}  // namespace
 
 ordered_json ScenarioMetrics(const LoadedScenario& scenario, const ScenarioResult& result) {
   ordered_json runs = ordered_json::array();
@@ -263,37 +383,31 @@ ordered_json ScenarioMetrics(const LoadedScenario& scenario, const ScenarioResul
     j["one_d_errors_m"] = r.one_d_errors_m;
     runs.push_back(j);
   }
-  ordered_json fractions = ordered_json::array();
-  for (const FractionSummary& f : result.by_fraction)
-    fractions.push_back({{"landmark_fraction", f.landmark_fraction},
-                         {"runs", f.runs},
-                         {"reference_landmarks", f.one_d_errors_m.size()},
-                         {"median_1d_error_m", Round(f.median_1d_m)},
-                         {"p95_1d_error_m", Round(f.p95_1d_m)},
-                         {"max_1d_error_m", Round(f.max_1d_m)},
-                         {"rmse_m_mean", Round(f.rmse_m)},
-                         {"max_error_m", Round(f.max_error_m)},
-                         {"lost_events", f.lost_events},
-                         {"localization_failures", f.localization_failures},
-                         {"failures_flagged_lost", f.failures_flagged_lost},
-                         {"lost_while_accurate_s", Round(f.lost_while_accurate_s, 0.1)},
-                         {"runs_without_failure", f.runs_without_failure}});
+  ordered_json worlds = ordered_json::array();
+  for (const ScenarioWorldResult& w : result.worlds) worlds.push_back({{"world_seed", w.world_seed}, {"map", w.map}});
+  ordered_json per_world = ordered_json::array(), fractions = ordered_json::array();
+  for (const FractionSummary& f : result.by_world_fraction) per_world.push_back(ToJson(f));
+  for (const FractionSummary& f : result.by_fraction) fractions.push_back(ToJson(f));
   ordered_json drives = ordered_json::array();
   for (const DriveSummary& d : result.drives) {
-    ordered_json j = {{"name", d.name}, {"distance_m", Round(d.distance_m, 0.1)}, {"gps_fixes", d.gps_errors_m.size()}};
+    ordered_json j = {{"world_seed", d.world_seed}, {"name", d.name}, {"distance_m", RoundTo(d.distance_m, 0.1)},
+                      {"gps_fixes", d.gps_errors_m.size()}};
     if (!d.gps_errors_m.empty())
-      j["gps_alone"] = {{"rmse_m", Round(RootMeanSquare(d.gps_errors_m))}, {"median_m", Round(Median(d.gps_errors_m))},
-                        {"p95_m", Round(Quantile(d.gps_errors_m, 0.95))},
-                        {"max_m", Round(*std::max_element(d.gps_errors_m.begin(), d.gps_errors_m.end()))}};
+      j["gps_alone"] = {{"rmse_m", RoundTo(RootMeanSquare(d.gps_errors_m), 1e-4)},
+                        {"median_m", RoundTo(Median(d.gps_errors_m), 1e-4)},
+                        {"p95_m", RoundTo(Quantile(d.gps_errors_m, 0.95), 1e-4)},
+                        {"max_m", RoundTo(*std::max_element(d.gps_errors_m.begin(), d.gps_errors_m.end()), 1e-4)}};
     drives.push_back(j);
   }
   return {{"scenario", scenario.spec.name},
           {"file", scenario.file.string()},
           {"world", scenario.world_file.string()},
-          {"map", result.map},
-          {"drive_m", Round(result.drive_m, 0.1)},
+          {"world_seeds", scenario.world_seeds},
+          {"worlds", worlds},
+          {"drive_m", RoundTo(result.drive_m, 0.1)},
           {"drives", drives},
-          {"wall_s", Round(result.wall_s, 0.1)},
+          {"wall_s", RoundTo(result.wall_s, 0.1)},
+          {"by_world_fraction", per_world},
           {"by_fraction", fractions},
           {"runs", runs}};
 }

@@ -15,7 +15,7 @@ worlds::WorldSpec ScenarioWorldChanges::AppliedTo(worlds::WorldSpec spec) const 
   return spec;
 }
 
-LoadedScenario LoadScenario(const std::filesystem::path& file) {
+LoadedScenario LoadScenario(const std::filesystem::path& file, const std::vector<uint64_t>& world_seeds) {
   LoadedScenario s;
   s.file = file;
   s.spec = LoadConfigFile<ScenarioSpec>(file);
@@ -24,11 +24,16 @@ LoadedScenario LoadScenario(const std::filesystem::path& file) {
     throw InputError(fmt::format("{}: {}: {}", source, key, message));
   };
   // A path names a spec file relative to the scenario; a bare name a shipped world.
-  const std::string& w = s.spec.world;
+  const std::string& w = s.spec.world.spec;
   s.world_file = w.find('/') != std::string::npos || w.ends_with(".yaml") ? file.parent_path() / w : worlds::WorldSpecPath(w);
   if (!std::filesystem::is_regular_file(s.world_file))
-    fail("world", fmt::format("'{}' is neither a shipped world (worlds/*.yaml) nor a file ({} does not exist)", w,
-                              s.world_file.string()));
+    fail("world.spec", fmt::format("'{}' is neither a shipped world (worlds/*.yaml) nor a file ({} does not exist)", w,
+                                   s.world_file.string()));
+  s.world_seeds = !world_seeds.empty() ? world_seeds : s.spec.world.seeds;
+  if (s.world_seeds.empty()) s.world_seeds = {worlds::LoadWorldSpec(s.world_file).seed};
+  for (size_t i = 0; i < s.world_seeds.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (s.world_seeds[i] == s.world_seeds[j]) fail("world.seeds", fmt::format("world seed {} is listed twice", s.world_seeds[i]));
   if (s.spec.drive.directions.empty()) fail("drive.directions", "needs at least one of forward, reverse");
   if (s.spec.localization.landmark_fractions.empty()) fail("localization.landmark_fractions", "needs at least one fraction");
   if (s.spec.localization.seeds.empty()) fail("localization.seeds", "needs at least one seed");

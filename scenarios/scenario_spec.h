@@ -84,10 +84,23 @@ struct ScenarioLocalizationSpec {
   }
 };
 
+// The worlds: one spec, generated with each world seed (the layout of poles, buildings and
+// walkers); every map, drive and localization of the scenario runs in each of them.
+struct ScenarioWorldSpec {
+  std::string spec;              // a shipped world's name (worlds/NAME.yaml) or a spec file, relative to the scenario
+  std::vector<uint64_t> seeds;   // world seeds; empty: the spec's own
+
+  template <class A>
+  void Visit(A& a) {
+    a.Required("spec", spec);
+    a("seeds", seeds);
+  }
+};
+
 struct ScenarioSpec {
   std::string name;
   std::string description;
-  std::string world;  // a shipped world's name (worlds/NAME.yaml) or a spec file, relative to the scenario
+  ScenarioWorldSpec world;
   ScenarioMapSpec map;
   ScenarioDriveSpec drive;
   ScenarioLocalizationSpec localization;
@@ -107,9 +120,11 @@ struct LoadedScenario {
   ScenarioSpec spec;
   std::filesystem::path file;
   std::filesystem::path world_file;  // resolved
+  std::vector<uint64_t> world_seeds;  // resolved: the file's, or the spec's own seed
 };
 
-// Reads and checks a scenario file; throws InputError naming file, line and key.
-LoadedScenario LoadScenario(const std::filesystem::path& file);
+// Reads and checks a scenario file; throws InputError naming file, line and key. `world_seeds`,
+// when given, replace the file's (a tuning or validation set from the command line).
+LoadedScenario LoadScenario(const std::filesystem::path& file, const std::vector<uint64_t>& world_seeds = {});
 
 }  // namespace sws::scenarios

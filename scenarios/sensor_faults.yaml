@@ -7,7 +7,9 @@
 # Run: sws run scenarios/sensor_faults.yaml --out out/sensor_faults
 name: sensor_faults
 description: a lidar blackout, a gyro bias step and a stuck encoder on one loop
-world: lehigh_loop
+world:
+  spec: lehigh_loop
+  seeds: [1]
 map:
   source: pipeline
   trike_seed: 1

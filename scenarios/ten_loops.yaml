@@ -5,7 +5,9 @@
 # Run: sws run scenarios/ten_loops.yaml --out out/ten_loops
 name: ten_loops
 description: ten loops, five each way, on the mapped map with 100 % and 50 % of its landmarks
-world: lehigh_loop
+world:
+  spec: lehigh_loop
+  seeds: [1]
 map:
   source: pipeline
   trike_seed: 1

@@ -5,7 +5,9 @@
 # Run: sws run scenarios/ten_loops_false_positives.yaml --out out/ten_loops_false_positives
 name: ten_loops_false_positives
 description: ten loops, five each way, on the mapped map plus 15 % false landmarks
-world: lehigh_loop
+world:
+  spec: lehigh_loop
+  seeds: [1]
 map:
   source: pipeline
   trike_seed: 1

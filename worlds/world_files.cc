@@ -8,13 +8,13 @@
 #include "stack/common/random.h"
 #include "stack/common/version.h"
 #include "stack/io/geojson.h"
+#include "stack/common/rounding.h"
 
 namespace sws::worlds {
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-double Round(double v, double step = 1e-4) { return std::round(v / step) * step; }
 
 }  // namespace
 
@@ -30,11 +30,11 @@ Json LandmarksGeoJson(const World& world) {
     features.push_back(io::GeoJsonPoint(world.frame, p.position,
                                         {{"id", p.id},
                                          {"type", PoleTypeName(p.type)},
-                                         {"radius_m", Round(p.radius_m)},
-                                         {"height_m", Round(p.height_m)},
-                                         {"x_m", Round(p.position.x())},
-                                         {"y_m", Round(p.position.y())},
-                                         {"base_elevation_m", Round(p.base_elevation_m)},
+                                         {"radius_m", RoundTo(p.radius_m, 1e-4)},
+                                         {"height_m", RoundTo(p.height_m, 1e-4)},
+                                         {"x_m", RoundTo(p.position.x(), 1e-4)},
+                                         {"y_m", RoundTo(p.position.y(), 1e-4)},
+                                         {"base_elevation_m", RoundTo(p.base_elevation_m, 1e-4)},
                                          {"surface", p.surface},
                                          {"bagged", p.bagged},
                                          {"bike_chained", p.bike_chained}}));
@@ -48,8 +48,8 @@ Json DistractorsGeoJson(const World& world) {
   for (const Distractor& d : world.distractors) {
     features.push_back(io::GeoJsonPoint(world.frame, d.position,
                                         {{"type", DistractorTypeName(d.type)},
-                                         {"x_m", Round(d.position.x())},
-                                         {"y_m", Round(d.position.y())},
+                                         {"x_m", RoundTo(d.position.x(), 1e-4)},
+                                         {"y_m", RoundTo(d.position.y(), 1e-4)},
                                          {"pole_id", d.pole_id}}));
   }
   return io::GeoJsonCollection(world.frame, std::move(features),
@@ -109,12 +109,12 @@ Json RouteGeoJson(const World& world) {
                                          {"number", d.number},
                                          {"name", d.name},
                                          {"node", d.node},
-                                         {"x_m", Round(d.position.x())},
-                                         {"y_m", Round(d.position.y())}}));
+                                         {"x_m", RoundTo(d.position.x(), 1e-4)},
+                                         {"y_m", RoundTo(d.position.y(), 1e-4)}}));
   }
   std::vector<Eigen::Vector2d> loop = world.loop;
   loop.push_back(world.loop.front());
-  features.push_back(io::GeoJsonLineString(world.frame, loop, {{"feature", "loop"}, {"length_m", Round(world.loop_length_m)}}));
+  features.push_back(io::GeoJsonLineString(world.frame, loop, {{"feature", "loop"}, {"length_m", RoundTo(world.loop_length_m, 1e-4)}}));
   return io::GeoJsonCollection(world.frame, std::move(features),
                                {{"name", world.spec.name}, {"seed", world.seed}, {"kind", "ground_truth_route_network"}});
 }
@@ -141,11 +141,11 @@ Json WorldSummary(const World& world) {
   summary["name"] = world.spec.name;
   summary["seed"] = world.seed;
   summary["generator_version"] = kVersion;
-  summary["loop_length_m"] = Round(world.loop_length_m, 0.01);
+  summary["loop_length_m"] = RoundTo(world.loop_length_m, 0.01);
   summary["landmark_count"] = world.poles.size();
   summary["landmark_count_by_type"] = by_type;
   summary["landmarks_within_8m_of_loop"] = near_loop;
-  summary["max_grade"] = Round(world.MaxGrade(), 1e-6);
+  summary["max_grade"] = RoundTo(world.MaxGrade(), 1e-6);
   summary["crossing_count"] = world.crossings.size();
   summary["destination_count"] = world.route.destinations.size();
   summary["geom_count"] = GeomCount(world);
@@ -157,8 +157,8 @@ Json WorldSummary(const World& world) {
   summary["route_edge_count"] = world.route.edges.size();
   summary["route_stop_edge_count"] = stops;
   summary["route_closed_edge_count"] = closed;
-  summary["bounds_m"] = {{"min_x", Round(world.bounds.min().x())}, {"min_y", Round(world.bounds.min().y())},
-                         {"max_x", Round(world.bounds.max().x())}, {"max_y", Round(world.bounds.max().y())}};
+  summary["bounds_m"] = {{"min_x", RoundTo(world.bounds.min().x(), 1e-4)}, {"min_y", RoundTo(world.bounds.min().y(), 1e-4)},
+                         {"max_x", RoundTo(world.bounds.max().x(), 1e-4)}, {"max_y", RoundTo(world.bounds.max().y(), 1e-4)}};
   summary["map_frame"] = {{"utm_zone", world.frame.utm_zone()},
                           {"hemisphere", world.frame.north() ? "N" : "S"},
                           {"utm_epsg", world.frame.EpsgCode()},

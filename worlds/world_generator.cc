@@ -14,6 +14,7 @@ namespace sws::worlds {
 World GenerateWorld(const WorldSpec& spec, uint64_t seed) {
   World world;
   world.spec = spec;
+  world.spec.seed = seed;  // the spec a log records regenerates this world
   world.seed = seed;
   world.frame = MapFrame(spec.origin);
   LayOutStreets(world);

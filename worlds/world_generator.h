@@ -11,6 +11,7 @@
 
 namespace sws::worlds {
 
+// The world's spec is `spec` with its seed set to `seed`, so world.spec alone regenerates it.
 World GenerateWorld(const WorldSpec& spec, uint64_t seed);
 
 // A shipped world's spec file ("tiny" -> <source tree>/worlds/tiny.yaml), or the argument itself

@@ -20,6 +20,7 @@
 #include "stack/mapping/map_files.h"
 #include "stack/mapping/route_evaluation.h"
 #include "stack/mapping/route_files.h"
+#include "stack/common/rounding.h"
 
 namespace sws::app {
 
@@ -35,17 +36,16 @@ struct BuildOptions {
   bool trace = false;
 };
 
-double Round(double v, double step = 1e-4) { return std::round(v / step) * step; }
 
 // Per tagged anchor: its name, the landmark it tags, its map position and the v2 landmark's
 // distance from it (m), so a wrong tag or a bad click shows.
 io::Json TaggedAnchorsJson(const mapping::MapBuildResult& r) {
   io::Json out = io::Json::array();
   for (const mapping::Anchor& a : r.tagged_anchors) {
-    io::Json j = {{"name", a.name}, {"landmark_id", a.landmark_id}, {"x_m", Round(a.position_m.x(), 1e-3)},
-                  {"y_m", Round(a.position_m.y(), 1e-3)}};
+    io::Json j = {{"name", a.name}, {"landmark_id", a.landmark_id}, {"x_m", RoundTo(a.position_m.x(), 1e-3)},
+                  {"y_m", RoundTo(a.position_m.y(), 1e-3)}};
     for (const mapping::Landmark& l : r.v2)
-      if (l.id == a.landmark_id) j["v2_distance_m"] = Round((l.position_m - a.position_m).norm(), 1e-3);
+      if (l.id == a.landmark_id) j["v2_distance_m"] = RoundTo((l.position_m - a.position_m).norm(), 1e-3);
     out.push_back(j);
   }
   return out;
@@ -70,8 +70,13 @@ void RunBuild(const BuildOptions& o) {
       o.config_file.empty() ? mapping::MapBuildConfig{} : LoadConfigFile<mapping::MapBuildConfig>(o.config_file);
   io::LogReader log(o.log_file);
   const MapFrame frame(mapping::ReadTrikeGeometry(log).origin);  // checks the log before any work
+  const mapping::MapIdentity identity = mapping::WorldOfLog(log);
   std::vector<mapping::Anchor> anchors;
-  if (!o.anchors_file.empty()) anchors = mapping::LoadAnchors(o.anchors_file, frame);
+  if (!o.anchors_file.empty()) {
+    mapping::AnchorsFile file = mapping::LoadAnchors(o.anchors_file, frame);
+    mapping::CheckSameWorld(file.identity, o.anchors_file, identity, o.log_file);
+    anchors = std::move(file.anchors);
+  }
   if (o.anchor_count >= 0) anchors = mapping::SpreadAnchors(anchors, o.anchor_count);
   mapping::RouteAnnotations annotations;
   if (!o.annotations_file.empty()) annotations = mapping::LoadRouteAnnotations(o.annotations_file, frame);
@@ -86,30 +91,32 @@ void RunBuild(const BuildOptions& o) {
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   io::Json stages = io::Json::object();
-  for (const auto& [k, v] : r.stage_s) stages[k] = Round(v, 1e-3);
+  for (const auto& [k, v] : r.stage_s) stages[k] = RoundTo(v, 1e-3);
   const mapping::SegmentationStats& s = r.segmentation;
   io::Json segmentation = {{"scans", s.scans},          {"slow_scans", s.slow_scans}, {"windows", s.windows},
                            {"points", s.points},        {"clusters", s.clusters},
                            {"verdicts", s.verdicts},    {"edge_rejected", s.edge_rejected},
                            {"wall_rejected", s.wall_rejected}, {"stems", s.stems},
                            {"duplicates", s.duplicates}, {"candidates", r.candidates.size()},
-                           {"stage_s", {{"register", Round(s.register_s, 1e-3)},
-                                        {"ground", Round(s.ground_s, 1e-3)},
-                                        {"cluster", Round(s.cluster_s, 1e-3)},
-                                        {"gates", Round(s.gates_s, 1e-3)}}}};
+                           {"stage_s", {{"register", RoundTo(s.register_s, 1e-3)},
+                                        {"ground", RoundTo(s.ground_s, 1e-3)},
+                                        {"cluster", RoundTo(s.cluster_s, 1e-3)},
+                                        {"gates", RoundTo(s.gates_s, 1e-3)}}}};
   io::Json summary = {{"log", o.log_file},
-                      {"log_duration_s", Round(r.log_duration_s, 1e-3)},
-                      {"trajectory_length_m", Round(r.poses.track.LengthM(), 1e-2)},
+                      {"world", identity.world},
+                      {"world_seed", identity.world_seed ? io::Json(*identity.world_seed) : io::Json(nullptr)},
+                      {"log_duration_s", RoundTo(r.log_duration_s, 1e-3)},
+                      {"trajectory_length_m", RoundTo(r.poses.track.LengthM(), 1e-2)},
                       {"gps_updates", r.poses.gps_updates},
                       {"attitude_updates", r.poses.attitude_updates},
-                      {"pose_rmse_m", Round(r.pose_rmse_m)},
-                      {"pose_max_error_m", Round(r.pose_max_error_m)},
+                      {"pose_rmse_m", RoundTo(r.pose_rmse_m, 1e-4)},
+                      {"pose_max_error_m", RoundTo(r.pose_max_error_m, 1e-4)},
                       {"anchor_fixes", r.anchor_fixes},
                       {"fence_rejected", r.fence_rejected},
-                      {"anchored_pose_rmse_m", Round(r.anchored_pose_rmse_m)},
-                      {"anchored_pose_max_error_m", Round(r.anchored_pose_max_error_m)},
-                      {"refined_pose_rmse_m", Round(r.refined_pose_rmse_m)},
-                      {"refined_pose_max_error_m", Round(r.refined_pose_max_error_m)},
+                      {"anchored_pose_rmse_m", RoundTo(r.anchored_pose_rmse_m, 1e-4)},
+                      {"anchored_pose_max_error_m", RoundTo(r.anchored_pose_max_error_m, 1e-4)},
+                      {"refined_pose_rmse_m", RoundTo(r.refined_pose_rmse_m, 1e-4)},
+                      {"refined_pose_max_error_m", RoundTo(r.refined_pose_max_error_m, 1e-4)},
                       {"landmarks_v1", r.v1.size()},
                       {"landmarks_v2", r.v2.size()},
                       {"refinement", r.refinement},
@@ -139,13 +146,13 @@ void RunBuild(const BuildOptions& o) {
                                            {"final_cost", r.smoothing.final_cost}}},
                       {"segmentation", segmentation},
                       {"stage_s", stages},
-                      {"wall_s", Round(wall_s, 1e-3)},
-                      {"speed_vs_real_time", Round(r.log_duration_s / std::max(wall_s, 1e-9), 1e-2)},
+                      {"wall_s", RoundTo(wall_s, 1e-3)},
+                      {"speed_vs_real_time", RoundTo(r.log_duration_s / std::max(wall_s, 1e-9), 1e-2)},
                       {"config", JsonArchive::ToJson(config)}};
   summary["route"] = mapping::RouteSummaryJson(r.route);
   summary["route"]["annotations"] = o.annotations_file;
-  out.Add("landmarks_v1.geojson", mapping::LandmarkMapGeoJson(frame, r.v1, "landmark_map_v1").dump(1) + "\n");
-  out.Add("landmarks.geojson", mapping::LandmarkMapGeoJson(frame, r.v2, "landmark_map_v2").dump(1) + "\n");
+  out.Add("landmarks_v1.geojson", mapping::LandmarkMapGeoJson(frame, r.v1, "landmark_map_v1", identity).dump(1) + "\n");
+  out.Add("landmarks.geojson", mapping::LandmarkMapGeoJson(frame, r.v2, "landmark_map_v2", identity).dump(1) + "\n");
   out.Add("route.geojson", mapping::RouteGeoJson(frame, r.route).dump(1) + "\n");
   out.Add("map.json", summary.dump(2) + "\n");
   out.Add("trajectory.tum", TumTrajectory(r.poses.track));
@@ -166,16 +173,16 @@ void RunBuild(const BuildOptions& o) {
     for (const mapping::ClusterTrace& c : trace)
       features.push_back(io::GeoJsonPoint(frame, c.centroid_m.head<2>(),
                                           {{"verdict", c.verdict}, {"gates", c.gates}, {"sensor", c.sensor}, {"window", c.window},
-                                           {"x_m", Round(c.centroid_m.x())}, {"y_m", Round(c.centroid_m.y())},
-                                           {"points", c.shape.points}, {"height_m", Round(c.shape.height_m, 1e-3)},
-                                           {"width_m", Round(c.shape.width_m, 1e-3)}, {"depth_m", Round(c.shape.depth_m, 1e-3)},
-                                           {"axis_tilt_rad", Round(c.shape.axis_tilt_rad, 1e-3)},
+                                           {"x_m", RoundTo(c.centroid_m.x(), 1e-4)}, {"y_m", RoundTo(c.centroid_m.y(), 1e-4)},
+                                           {"points", c.shape.points}, {"height_m", RoundTo(c.shape.height_m, 1e-3)},
+                                           {"width_m", RoundTo(c.shape.width_m, 1e-3)}, {"depth_m", RoundTo(c.shape.depth_m, 1e-3)},
+                                           {"axis_tilt_rad", RoundTo(c.shape.axis_tilt_rad, 1e-3)},
                                            {"lambda", {c.shape.eigenvalues(0), c.shape.eigenvalues(1), c.shape.eigenvalues(2)}},
-                                           {"leg_band_width_m", Round(c.shape.leg_band_width_m, 1e-3)},
-                                           {"torso_band_width_m", Round(c.shape.torso_band_width_m, 1e-3)}}));
+                                           {"leg_band_width_m", RoundTo(c.shape.leg_band_width_m, 1e-3)},
+                                           {"torso_band_width_m", RoundTo(c.shape.torso_band_width_m, 1e-3)}}));
     io::Json rear = io::Json::array();
     for (const Eigen::Vector2d& d : r.refined.detections_on_v1)
-      rear.push_back(io::GeoJsonPoint(frame, d, {{"x_m", Round(d.x())}, {"y_m", Round(d.y())}}));
+      rear.push_back(io::GeoJsonPoint(frame, d, {{"x_m", RoundTo(d.x(), 1e-4)}, {"y_m", RoundTo(d.y(), 1e-4)}}));
     out.Add("rear_detections.geojson", io::GeoJsonCollection(frame, std::move(rear), {{"kind", "rear_lidar_detections_on_v1_trajectory"}}).dump() + "\n");
     out.Add("clusters.geojson", io::GeoJsonCollection(frame, std::move(features), {{"kind", "cluster_trace"}}).dump(1) + "\n");
   }
@@ -191,8 +198,8 @@ void RunBuild(const BuildOptions& o) {
               r.route.nodes.size(), r.route.edges.size(), r.route.crossings.size(), r.route.suggested_crossings,
               r.route.removed_crossings, r.route.annotated_crossings, r.route.closed_loop ? "closed loop" : "open");
   std::printf("  %.1f s wall, %.1fx real time\n", wall_s, r.log_duration_s / std::max(wall_s, 1e-9));
-  io::Json last = {{"landmarks_v1", r.v1.size()}, {"landmarks_v2", r.v2.size()}, {"wall_s", Round(wall_s, 1e-3)},
-                   {"speed_vs_real_time", Round(r.log_duration_s / std::max(wall_s, 1e-9), 1e-2)}, {"stage_s", stages}};
+  io::Json last = {{"landmarks_v1", r.v1.size()}, {"landmarks_v2", r.v2.size()}, {"wall_s", RoundTo(wall_s, 1e-3)},
+                   {"speed_vs_real_time", RoundTo(r.log_duration_s / std::max(wall_s, 1e-9), 1e-2)}, {"stage_s", stages}};
   last["route_nodes"] = r.route.nodes.size();
   last["route_edges"] = r.route.edges.size();
   std::printf("%s\n", last.dump().c_str());
@@ -212,6 +219,8 @@ void RunEval(const EvalOptions& o) {
   const std::filesystem::path file = dir / (o.version == "v1" ? "landmarks_v1.geojson" : "landmarks.geojson");
   const mapping::LandmarkMapFile map = mapping::ReadLandmarkMapGeoJson(file);
   const mapping::GroundTruth truth = mapping::ReadGroundTruth(o.truth_dir);
+  const std::filesystem::path truth_file = std::filesystem::path(o.truth_dir) / "landmarks.geojson";
+  mapping::CheckSameWorld(map.identity, file.string(), mapping::ReadLandmarkMapGeoJson(truth_file).identity, truth_file.string());
   const mapping::LandmarkScore score = mapping::ScoreLandmarks(map.landmarks, truth, o.match_radius_m);
   io::Json j = mapping::ToJson(score);
   j["map"] = o.version;

@@ -10,6 +10,7 @@
 
 #include "apps/sws/commands.h"
 #include "apps/sws/progress_bar.h"
+#include "apps/sws/seed_list.h"
 #include "scenarios/scenario_run.h"
 #include "sim/render/box_plot.h"
 #include "sim/render/trajectory_plot.h"
@@ -23,6 +24,7 @@ namespace {
 struct RunCommandOptions {
   std::string scenario_file;
   std::string out_dir;
+  std::string world_seeds;  // "1001-1010" or "1,2,5": replaces the file's
   int jobs = std::max(1u, std::thread::hardware_concurrency());
 };
 
@@ -35,7 +37,8 @@ std::optional<double> TargetMedian1d(double fraction) {
 }
 
 void Run(const RunCommandOptions& o) {
-  const scenarios::LoadedScenario scenario = scenarios::LoadScenario(o.scenario_file);
+  const scenarios::LoadedScenario scenario =
+      scenarios::LoadScenario(o.scenario_file, o.world_seeds.empty() ? std::vector<uint64_t>{} : ParseSeedList(o.world_seeds, "--world-seeds"));
   io::OutputDirectory out(o.out_dir);  // nothing appears in DIR unless the whole scenario ran
   scenarios::ScenarioResult r;
   {
@@ -65,13 +68,17 @@ void Run(const RunCommandOptions& o) {
   sim::BoxPlotStyle style;
   style.y_min = 0.0;
   style.y_max = top;
-  style.title = fmt::format("{}: 1D error at the reference landmarks", scenario.spec.name);
+  style.title = fmt::format("{}: 1D error at the reference landmarks ({})", scenario.spec.name,
+                            scenario.world_seeds.size() == 1 ? fmt::format("world seed {}", scenario.world_seeds[0])
+                                                             : fmt::format("{} world seeds", scenario.world_seeds.size()));
   style.y_label = "1D error (m)";
   style.reference_label = "target median";
   sim::WriteBoxPlotPng(series, style, out.StagePath("one_d_error_boxplot.png"));
   // Each drive seen from above: the true path, its GPS alone and the first localization of it (Fig. 2).
   for (const scenarios::DriveSummary& d : r.drives) {
-    const auto run = std::find_if(r.runs.begin(), r.runs.end(), [&](const scenarios::ScenarioRun& x) { return x.drive == d.name; });
+    const auto run = std::find_if(r.runs.begin(), r.runs.end(), [&](const scenarios::ScenarioRun& x) {
+      return x.world_seed == d.world_seed && x.drive == d.name;
+    });
     if (d.truth_xy.empty() || run == r.runs.end()) continue;
     std::vector<sim::PlotTrack> tracks;
     tracks.push_back({"true path", d.truth_xy, {35, 35, 35}, false});
@@ -81,16 +88,16 @@ void Run(const RunCommandOptions& o) {
                                   run->seed, run->metrics.value("rmse_m", 0.0)),
                       run->estimate_xy, {31, 119, 180}, false});
     sim::TrajectoryPlotStyle plot;
-    plot.title = fmt::format("{}: {} ({:.0f} m)", scenario.spec.name, d.name, d.distance_m);
-    sim::WriteTrajectoryPlotPng(tracks, plot, out.StagePath("drives/" + d.name + ".png"));
+    plot.title = fmt::format("{}: {}, world seed {} ({:.0f} m)", scenario.spec.name, d.name, d.world_seed, d.distance_m);
+    sim::WriteTrajectoryPlotPng(tracks, plot, out.StagePath(scenarios::WorldFolder(d.world_seed) + "drives/" + d.name + ".png"));
   }
   out.Add("metrics.json", scenarios::ScenarioMetrics(scenario, r).dump(2) + "\n");
   out.Add("table.md", table);
   out.Commit();
   std::printf("%s\n", table.c_str());
   std::printf("paper (section 6.2, Fig. 16): sub-decimeter 1D error with 50 %% of the landmarks; 10 loops without a failure\n");
-  std::printf("-> %s/ (metrics.json, table.md, one_d_error_boxplot.png, map/, drives/ with a picture of each, runs/) in %.0f s\n", o.out_dir.c_str(),
-              r.wall_s);
+  std::printf("-> %s/ (metrics.json, table.md, one_d_error_boxplot.png; per world world_seed_N/ with map/, drives/ with a picture of each, runs/) in %.0f s\n",
+              o.out_dir.c_str(), r.wall_s);
 }
 
 }  // namespace
@@ -100,7 +107,9 @@ void AddRunCommand(CLI::App& app) {
   CLI::App* c = app.add_subcommand("run", "Run a scenario: world, map, the chair's drives, localization at each landmark fraction");
   c->add_option("scenario", o->scenario_file, "Scenario YAML (scenarios/*.yaml; docs/scenarios.md)")->required();
   c->add_option("--out", o->out_dir, "Output folder (written only when the whole scenario ran)")->required();
-  c->add_option("--jobs", o->jobs, "Localization runs at a time")->check(CLI::Range(1, 64))->capture_default_str();
+  c->add_option("--world-seeds", o->world_seeds,
+                "World seeds to run in, replacing the file's world.seeds: a list (1,2,5) or a range (1001-1010)");
+  c->add_option("--jobs", o->jobs, "Worlds prepared, then localization runs, at a time")->check(CLI::Range(1, 64))->capture_default_str();
   c->callback([o] { Run(*o); });
 }
 

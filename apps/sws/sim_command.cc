@@ -20,7 +20,8 @@ void AddSimCommand(CLI::App& app) {
   rec->add_flag("--reverse", o->reverse, "Drive the loop clockwise (or the route backwards)");
   rec->add_option("--without", o->sensors_off, "Lidars or ToF cameras not to simulate, by name (e.g. tof_left,tof_right)")
       ->delimiter(',');
-  rec->add_option("--seed", o->seed, "Seed of sensor noise and the driver")->required();
+  rec->add_option("--world-seed", o->world_seed, "World seed: the layout of poles, buildings and walkers (default: the spec's seed)");
+  rec->add_option("--seed", o->seed, "Run seed: sensor noise and the driver's wander (not the world: --world-seed)")->required();
   rec->add_option("--out", o->out, "Output log (.swslog); written only when complete")->required();
   rec->callback([o] {
     scenarios::RecordResult r;
@@ -28,7 +29,8 @@ void AddSimCommand(CLI::App& app) {
       ProgressBar bar("record", "m");
       r = scenarios::RecordRun(*o, [&](double done, double total) { bar.Update(done, total); });
     }
-    std::printf("recorded %.0f s (%.0f m) of %s in %.1f s -> %s\n", r.sim_s, r.distance_m, o->robot.c_str(), r.wall_s,
+    std::printf("recorded %.0f s (%.0f m) of %s, world seed %llu, run seed %llu, in %.1f s -> %s\n", r.sim_s, r.distance_m,
+                o->robot.c_str(), static_cast<unsigned long long>(r.world_seed), static_cast<unsigned long long>(o->seed), r.wall_s,
                 o->out.string().c_str());
     std::printf("%s\n", r.ToJson().dump().c_str());
   });

@@ -45,7 +45,7 @@ void RunGenerate(const GenerateOptions& o) {
   out.Commit();
   spdlog::info("generated {} in {:.3f} s", spec.name, generate_s);
 
-  std::printf("world %s (seed %llu) -> %s/\n", spec.name.c_str(), static_cast<unsigned long long>(seed), o.out_dir.c_str());
+  std::printf("world %s (world seed %llu) -> %s/\n", spec.name.c_str(), static_cast<unsigned long long>(seed), o.out_dir.c_str());
   std::printf("  loop %.1f m, %zu crossings, %zu destinations, max grade %.1f %%\n", world.loop_length_m,
               world.crossings.size(), world.route.destinations.size(), 100 * world.MaxGrade());
   std::string types;
@@ -89,7 +89,7 @@ void AddWorldCommand(CLI::App& app) {
   CLI::App* gen = world->add_subcommand("generate", "Generate a world: DIR/world.xml, landmarks.geojson, route.geojson, distractors.geojson, anchors.yaml, world.json");
   gen->add_option("spec", generate->spec_file, "World spec YAML (e.g. worlds/lehigh_loop.yaml)")->required();
   gen->add_option("--out", generate->out_dir, "Output folder (created if missing)")->required();
-  gen->add_option("--seed", generate->seed, "Seed (default: the spec's seed)");
+  gen->add_option("--world-seed", generate->seed, "World seed: the layout of poles, buildings and walkers (default: the spec's seed)");
   gen->add_option("--anchor-sigma", generate->anchor_sigma_m, "Std. dev. of the anchors' satellite-click error per axis (m)")
       ->check(CLI::Range(0.0, 10.0))
       ->default_val(0.3);
@@ -110,7 +110,7 @@ void AddWorldCommand(CLI::App& app) {
   ren->add_option("--frame", render->view.frame, "Top view extent: loop (the loop and its surroundings) or world")
       ->check(CLI::IsMember({"loop", "world"}))
       ->capture_default_str();
-  ren->add_option("--seed", render->seed, "Seed (default: the spec's seed)");
+  ren->add_option("--world-seed", render->seed, "World seed (default: the spec's seed)");
   ren->callback([render] { RunRender(*render); });
 }
 

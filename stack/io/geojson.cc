@@ -3,17 +3,17 @@
 #include <cmath>
 
 #include "stack/common/error.h"
+#include "stack/common/rounding.h"
 
 namespace sws::io {
 namespace {
 
-double Round(double v, double step) { return std::round(v / step) * step; }
 
 }  // namespace
 
 Json GeoJsonPosition(const MapFrame& frame, const Eigen::Vector2d& map_xy) {
   const LatLon ll = frame.ToGeographic(map_xy);
-  return Json::array({Round(ll.longitude_deg, 1e-9), Round(ll.latitude_deg, 1e-9)});
+  return Json::array({RoundTo(ll.longitude_deg, 1e-9), RoundTo(ll.latitude_deg, 1e-9)});
 }
 
 Json GeoJsonPoint(const MapFrame& frame, const Eigen::Vector2d& map_xy, Json properties) {

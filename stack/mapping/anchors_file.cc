@@ -35,7 +35,7 @@ struct AnchorEntry {
 
 struct AnchorsFileSpec {
   std::string world;
-  int64_t seed = 0;
+  int64_t seed = -1;  // absent
   std::vector<AnchorEntry> anchors;
 
   template <class A>
@@ -48,9 +48,12 @@ struct AnchorsFileSpec {
 
 }  // namespace
 
-std::vector<Anchor> LoadAnchors(const std::filesystem::path& file, const MapFrame& frame) {
+AnchorsFile LoadAnchors(const std::filesystem::path& file, const MapFrame& frame) {
   const AnchorsFileSpec spec = LoadConfigFile<AnchorsFileSpec>(file);
-  std::vector<Anchor> out;
+  AnchorsFile result;
+  result.identity.world = spec.world;
+  if (spec.seed >= 0) result.identity.world_seed = static_cast<uint64_t>(spec.seed);
+  std::vector<Anchor>& out = result.anchors;
   for (size_t i = 0; i < spec.anchors.size(); ++i) {
     const AnchorEntry& e = spec.anchors[i];
     const std::string key = "anchors[" + std::to_string(i) + "]";
@@ -64,7 +67,7 @@ std::vector<Anchor> LoadAnchors(const std::filesystem::path& file, const MapFram
     a.name = e.name.empty() ? key : e.name;
     out.push_back(a);
   }
-  return out;
+  return result;
 }
 
 void CheckAnchorIds(const std::vector<Anchor>& anchors, const LandmarkMap& v1, const std::string& source) {

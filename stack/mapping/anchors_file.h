@@ -14,12 +14,18 @@
 
 #include "stack/common/map_frame.h"
 #include "stack/mapping/landmark.h"
+#include "stack/mapping/map_files.h"
 
 namespace sws::mapping {
 
+struct AnchorsFile {
+  MapIdentity identity;  // the file's world and seed, when it names them
+  std::vector<Anchor> anchors;
+};
+
 // Throws InputError naming the file, line and key for a malformed file, an anchor with neither
 // lat/lon nor x/y, or a non-positive sigma.
-std::vector<Anchor> LoadAnchors(const std::filesystem::path& file, const MapFrame& frame);
+AnchorsFile LoadAnchors(const std::filesystem::path& file, const MapFrame& frame);
 
 // `count` of the anchors spread over the map (farthest-point sampling from the first), for
 // studies of how the map's error depends on their number; all of them when count >= size.

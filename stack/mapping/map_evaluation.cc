@@ -5,6 +5,7 @@
 
 #include "stack/common/error.h"
 #include "stack/mapping/map_files.h"
+#include "stack/common/rounding.h"
 
 namespace sws::mapping {
 
@@ -29,7 +30,6 @@ std::vector<TruthPoint> ReadPoints(const std::filesystem::path& file) {
   return out;
 }
 
-double Round(double v) { return std::round(v * 1e4) / 1e4; }
 
 }  // namespace
 
@@ -96,8 +96,8 @@ LandmarkScore ScoreLandmarks(const LandmarkMap& map, const GroundTruth& truth, d
     for (double v : e) sum += v;
     s.by_type[type] = {{"truth", n},
                        {"matched", e.size()},
-                       {"recall", Round(static_cast<double>(e.size()) / n)},
-                       {"mean_error_m", Round(e.empty() ? 0.0 : sum / static_cast<double>(e.size()))}};
+                       {"recall", RoundTo(static_cast<double>(e.size()) / n, 1e-4)},
+                       {"mean_error_m", RoundTo(e.empty() ? 0.0 : sum / static_cast<double>(e.size()), 1e-4)}};
   }
   for (size_t i = 0; i < map.size(); ++i) {
     if (pole_of[i] >= 0) continue;
@@ -122,12 +122,12 @@ LandmarkScore ScoreLandmarks(const LandmarkMap& map, const GroundTruth& truth, d
 io::Json ToJson(const LandmarkScore& s) {
   return {{"truth_count", s.truth_count},
           {"matched", s.matched},
-          {"recall", Round(s.recall)},
+          {"recall", RoundTo(s.recall, 1e-4)},
           {"false_positives", s.false_positives},
-          {"precision", Round(s.precision)},
-          {"mean_error_m", Round(s.mean_error_m)},
-          {"median_error_m", Round(s.median_error_m)},
-          {"max_error_m", Round(s.max_error_m)},
+          {"precision", RoundTo(s.precision, 1e-4)},
+          {"mean_error_m", RoundTo(s.mean_error_m, 1e-4)},
+          {"median_error_m", RoundTo(s.median_error_m, 1e-4)},
+          {"max_error_m", RoundTo(s.max_error_m, 1e-4)},
           {"by_type", s.by_type},
           {"false_positives_by_cause", s.false_positives_by_cause},
           {"missed_ids", s.missed_ids}};

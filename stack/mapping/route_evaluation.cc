@@ -1,4 +1,5 @@
 #include "stack/mapping/route_evaluation.h"
+#include "stack/common/rounding.h"
 
 #include <fmt/format.h>
 
@@ -86,7 +87,6 @@ std::pair<bool, double> StopWait(const RouteNetwork& r) {
   return {ok && wait >= -kWeightToleranceS, wait};
 }
 
-double Round(double v) { return std::round(v * 1e4) / 1e4; }
 
 }  // namespace
 
@@ -229,8 +229,8 @@ io::Json ToJson(const RouteScore& s) {
   io::Json crossings = io::Json::array();
   for (const CrossingScore& c : s.crossing_details)
     crossings.push_back({{"truth_from", c.truth_from}, {"truth_to", c.truth_to}, {"from", c.from}, {"to", c.to},
-                         {"error_m", Round(c.error_m)}, {"found", c.found}});
-  const auto finite = [](double v) { return std::isfinite(v) ? io::Json(Round(v)) : io::Json(); };
+                         {"error_m", RoundTo(c.error_m, 1e-4)}, {"found", c.found}});
+  const auto finite = [](double v) { return std::isfinite(v) ? io::Json(RoundTo(v, 1e-4)) : io::Json(); };
   return {{"matches_truth", s.matches_truth},
           {"failures", s.failures},
           {"distance_tolerance_m", s.config.distance_tolerance_m},
@@ -251,17 +251,17 @@ io::Json ToJson(const RouteScore& s) {
           {"crossings_found", s.crossings_found},
           {"crossings_missed", s.crossings_missed},
           {"crossings_extra", s.crossings_extra},
-          {"crossing_max_error_m", Round(s.crossing_max_error_m)},
+          {"crossing_max_error_m", RoundTo(s.crossing_max_error_m, 1e-4)},
           {"crossing_details", crossings},
-          {"length_m", Round(s.length_m)},
-          {"truth_length_m", Round(s.truth_length_m)},
+          {"length_m", RoundTo(s.length_m, 1e-4)},
+          {"truth_length_m", RoundTo(s.truth_length_m, 1e-4)},
           {"length_error_fraction", finite(s.length_error_fraction)},
           {"strongly_connected", s.strongly_connected},
           {"truth_strongly_connected", s.truth_strongly_connected},
           {"semantic_mismatches", s.semantic_mismatches},
           {"weights_consistent", s.weights_consistent},
-          {"stop_wait_s", Round(s.stop_wait_s)},
-          {"truth_stop_wait_s", Round(s.truth_stop_wait_s)}};
+          {"stop_wait_s", RoundTo(s.stop_wait_s, 1e-4)},
+          {"truth_stop_wait_s", RoundTo(s.truth_stop_wait_s, 1e-4)}};
 }
 
 }  // namespace sws::mapping

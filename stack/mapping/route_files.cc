@@ -7,12 +7,12 @@
 
 #include "stack/common/error.h"
 #include "stack/mapping/map_files.h"
+#include "stack/common/rounding.h"
 
 namespace sws::mapping {
 
 namespace {
 
-double Round(double v, double step = 1e-4) { return std::round(v / step) * step; }
 
 int StopEdgeCount(const RouteNetwork& route) {
   int n = 0;
@@ -123,13 +123,13 @@ io::Json RouteSummaryJson(const RouteNetwork& route) {
   for (const RouteCrossing& x : route.crossings) {
     crossings.push_back({{"source", x.source},
                          {"name", x.name},
-                         {"start_x_m", Round(x.start_m.x())},
-                         {"start_y_m", Round(x.start_m.y())},
-                         {"end_x_m", Round(x.end_m.x())},
-                         {"end_y_m", Round(x.end_m.y())},
-                         {"start_s_m", Round(x.start_s_m, 1e-2)},
-                         {"length_m", Round(x.end_s_m - x.start_s_m, 1e-2)},
-                         {"depth_m", std::isnan(x.depth_m) ? io::Json() : io::Json(Round(x.depth_m, 1e-3))},
+                         {"start_x_m", RoundTo(x.start_m.x(), 1e-4)},
+                         {"start_y_m", RoundTo(x.start_m.y(), 1e-4)},
+                         {"end_x_m", RoundTo(x.end_m.x(), 1e-4)},
+                         {"end_y_m", RoundTo(x.end_m.y(), 1e-4)},
+                         {"start_s_m", RoundTo(x.start_s_m, 1e-2)},
+                         {"length_m", RoundTo(x.end_s_m - x.start_s_m, 1e-2)},
+                         {"depth_m", std::isnan(x.depth_m) ? io::Json() : io::Json(RoundTo(x.depth_m, 1e-3))},
                          {"stop", x.stop},
                          {"speed_limit_mps", x.speed_limit_mps}});
   }
@@ -138,8 +138,8 @@ io::Json RouteSummaryJson(const RouteNetwork& route) {
           {"stop_edges", StopEdgeCount(route)},
           {"closed_edges", std::count_if(route.edges.begin(), route.edges.end(), [](const RouteEdge& e) { return e.closed; })},
           {"closed_loop", route.closed_loop},
-          {"length_m", Round(length, 1e-2)},
-          {"drive_length_m", Round(route.drive_length_m, 1e-2)},
+          {"length_m", RoundTo(length, 1e-2)},
+          {"drive_length_m", RoundTo(route.drive_length_m, 1e-2)},
           {"suggested_crossings", route.suggested_crossings},
           {"removed_crossings", route.removed_crossings},
           {"annotated_crossings", route.annotated_crossings},

@@ -49,7 +49,7 @@ fi
 # Bad arguments.
 "$sws" world generate >"$tmp/stdout" 2>"$tmp/stderr"
 if [ $? -eq 0 ] || ! grep -qi "required" "$tmp/stderr"; then echo "FAIL missing argument"; failures=$((failures + 1)); fi
-"$sws" world generate worlds/tiny.yaml --out "$tmp/x" --seed minus-one >"$tmp/stdout" 2>"$tmp/stderr"
+"$sws" world generate worlds/tiny.yaml --out "$tmp/x" --world-seed minus-one >"$tmp/stdout" 2>"$tmp/stderr"
 if [ $? -eq 0 ]; then echo "FAIL bad seed accepted"; failures=$((failures + 1)); fi
 
 echo "$failures failures"

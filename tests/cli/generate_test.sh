@@ -5,9 +5,9 @@ set -eu
 sws="$1"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$sws" world generate worlds/tiny.yaml --out "$tmp/a" --seed 3 >/dev/null
-"$sws" world generate worlds/tiny.yaml --out "$tmp/b" --seed 3 >/dev/null
-"$sws" world generate worlds/tiny.yaml --out "$tmp/c" --seed 4 >/dev/null
+"$sws" world generate worlds/tiny.yaml --out "$tmp/a" --world-seed 3 >/dev/null
+"$sws" world generate worlds/tiny.yaml --out "$tmp/b" --world-seed 3 >/dev/null
+"$sws" world generate worlds/tiny.yaml --out "$tmp/c" --world-seed 4 >/dev/null
 for f in world.xml landmarks.geojson route.geojson distractors.geojson anchors.yaml world.json; do
   test -s "$tmp/a/$f" || { echo "FAIL: $f missing"; exit 1; }
   cmp -s "$tmp/a/$f" "$tmp/b/$f" || { echo "FAIL: $f differs for the same seed"; exit 1; }

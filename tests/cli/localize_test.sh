@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # sws localize on a short chair drive in the tiny world against the world's own landmarks: the
 # documented files and metrics keys, localized within the stated tolerance, the same seed gives
-# the same metrics, and bad input (a fraction outside [0, 1], a map of another world, a log
+# the same metrics, and bad input (a fraction outside [0, 1], a map of another world or world seed, a log
 # without the chair's streams, a missing map) gives exit code 2, a message naming what is wrong,
 # and no output folder.
 set -u
@@ -10,6 +10,7 @@ source "$(dirname "$0")/common.sh"
 
 "$sws" world generate worlds/tiny.yaml --out "$tmp/world" >/dev/null || fail "generate"
 "$sws" world generate worlds/second_block.yaml --out "$tmp/other" >/dev/null || fail "generate another world"
+"$sws" world generate worlds/tiny.yaml --world-seed 2 --out "$tmp/other_seed" >/dev/null || fail "generate another world seed"
 "$sws" sim record --world worlds/tiny.yaml --robot wheelchair --route 1:2 --seed 3 --out "$tmp/chair.swslog" >/dev/null || fail "record chair"
 "$sws" sim record --world worlds/tiny.yaml --robot trike --route 1:2 --seed 3 --out "$tmp/trike.swslog" >/dev/null || fail "record trike"
 
@@ -30,6 +31,9 @@ cmp -s "$tmp/loc/trajectory.tum" "$tmp/loc2/trajectory.tum" || fail "same seed, 
 
 expect_error "fraction above 1" "$tmp/e1" "landmark-fraction" localize "$tmp/chair.swslog" --map "$tmp/world" --landmark-fraction 1.5 --out "$tmp/e1"
 expect_error "map of another world" "$tmp/e2" "another world" localize "$tmp/chair.swslog" --map "$tmp/other" --out "$tmp/e2"
+# The same spec in another world seed has the same map origin: the seeds tell them apart.
+expect_error "map of another world seed" "$tmp/e2" "is of world tiny (world seed 2), but .*chair.swslog is of world tiny (world seed 1)" \
+  localize "$tmp/chair.swslog" --map "$tmp/other_seed" --out "$tmp/e2"
 expect_error "trike log" "$tmp/e3" "no stream .servo." localize "$tmp/trike.swslog" --map "$tmp/world" --out "$tmp/e3"
 expect_error "missing map" "$tmp/e4" "no_such_map" localize "$tmp/chair.swslog" --map "$tmp/no_such_map" --out "$tmp/e4"
 

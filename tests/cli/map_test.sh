@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # sws map build / map eval on a short trike drive in the tiny world: the documented files and
 # JSON keys, the same log gives the same map, and bad input (empty log, a log without the side
-# lidars, an anchor naming an unknown landmark, a bad route annotations file or one that does not
+# lidars, an anchor naming an unknown landmark, anchors or truth of another world seed, a bad route annotations file or one that does not
 # fit the drive, an unwritable output) gives exit code 2, a message naming what is wrong, and no
 # map folder.
 set -u
@@ -57,6 +57,13 @@ expect_error "annotation off the drive" "$tmp/m7" "crossings\[0\] 'far away': fr
   map build "$tmp/trike.swslog" --out "$tmp/m7" --annotations "$tmp/far_annotations.yaml"
 expect_error "unwritable output" "" "/proc/sws_map" map build "$tmp/trike.swslog" --out /proc/sws_map
 expect_error "eval of a missing map" "" "no_such_map" map eval "$tmp/no_such_map" --truth "$tmp/world"
+# A world, its anchors and its map belong together: another world seed's are an error.
+"$sws" world generate worlds/tiny.yaml --world-seed 2 --out "$tmp/world2" >/dev/null || fail "generate world seed 2"
+expect_error "anchors of another world seed" "$tmp/m8" "anchors.yaml is of world tiny (world seed 2), but .*trike.swslog is of world tiny (world seed 1)" \
+  map build "$tmp/trike.swslog" --out "$tmp/m8" --anchors "$tmp/world2/anchors.yaml"
+expect_error "eval against another world seed" "" "is of world tiny (world seed 1), but .*world2/landmarks.geojson is of world tiny (world seed 2)" \
+  map eval "$tmp/map" --truth "$tmp/world2"
+grep -q '"world_seed": 1' "$tmp/map/map.json" || fail "map.json does not name its world seed"
 mkdir -p "$tmp/not_a_world"
 expect_error "eval without truth" "" "landmarks.geojson" map eval "$tmp/map" --truth "$tmp/not_a_world"
 
