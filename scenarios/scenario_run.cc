@@ -220,6 +220,25 @@ std::string WorldsName(const LoadedScenario& scenario) {
   return fmt::format("{}, {} world seeds ({})", name, seeds.size(), list);
 }
 
+// The maps: a row per world with its score (the pipeline's) or its counts.
+std::string MapTable(const std::vector<ScenarioWorldResult>& worlds) {
+  std::string t = "\n| world seed | map | landmarks | recall | precision | false positives | mean error | max error |\n";
+  t += "|---|---|---|---|---|---|---|---|\n";
+  for (const ScenarioWorldResult& w : worlds) {
+    const int false_landmarks = w.map.value("false_landmarks", 0);
+    t += fmt::format("| {} | {} | {}{} |", w.world_seed, w.map["source"].get<std::string>(), w.map["landmarks"].get<int>(),
+                     false_landmarks > 0 ? fmt::format(" + {} false", false_landmarks) : "");
+    if (w.map.contains("score_v2")) {
+      const auto& v = w.map["score_v2"];
+      t += fmt::format(" {:.3f} | {:.3f} | {} | {:.3f} m | {:.3f} m |\n", v["recall"].get<double>(), v["precision"].get<double>(),
+                       v["false_positives"].get<int>(), v["mean_error_m"].get<double>(), v["max_error_m"].get<double>());
+    } else {
+      t += " | | | | |\n";
+    }
+  }
+  return t;
+}
+
 }  // namespace
 
 std::string WorldFolder(uint64_t world_seed) { return fmt::format("world_seed_{}/", world_seed); }
@@ -314,17 +333,7 @@ std::string ScenarioTable(const LoadedScenario& scenario, const ScenarioResult& 
   const ScenarioSpec& s = scenario.spec;
   std::string t = fmt::format("scenario {}: {}; {} drive(s) per world, {:.0f} m in all\n", s.name, WorldsName(scenario),
                               s.drive.directions.size(), result.drive_m);
-  for (const ScenarioWorldResult& w : result.worlds) {
-    const int false_landmarks = w.map.value("false_landmarks", 0);
-    std::string score;
-    if (w.map.contains("score_v2")) {
-      const auto& v = w.map["score_v2"];
-      score = fmt::format(": recall {:.3f}, precision {:.3f}, mean error {:.3f} m", v["recall"].get<double>(),
-                          v["precision"].get<double>(), v["mean_error_m"].get<double>());
-    }
-    t += fmt::format("map of world seed {}: {} ({} landmarks{}){}\n", w.world_seed, w.map["source"].get<std::string>(),
-                     w.map["landmarks"].get<int>(), false_landmarks > 0 ? fmt::format(" + {} false", false_landmarks) : "", score);
-  }
+  t += MapTable(result.worlds);
   const auto table = [](const std::vector<FractionSummary>& rows, bool per_world) {
     std::string out = per_world ? "| world seed " : "";
     out += "| landmarks | runs | 1D median | 1D p95 | 1D max | RMSE (mean) | max error | failures (lost flag up) | runs without failure | lost on an accurate pose |\n";
@@ -339,6 +348,7 @@ std::string ScenarioTable(const LoadedScenario& scenario, const ScenarioResult& 
     }
     return out;
   };
+  if (result.runs.empty()) return t;  // the map alone
   if (result.worlds.size() > 1) t += "\nPer world:\n\n" + table(result.by_world_fraction, true);
   t += fmt::format("\n{}:\n\n", result.worlds.size() > 1 ? "Over every world" : "The runs");
   t += table(result.by_fraction, false);

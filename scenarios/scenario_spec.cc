@@ -15,10 +15,16 @@ worlds::WorldSpec ScenarioWorldChanges::AppliedTo(worlds::WorldSpec spec) const 
   return spec;
 }
 
-LoadedScenario LoadScenario(const std::filesystem::path& file, const std::vector<uint64_t>& world_seeds) {
+LoadedScenario LoadScenario(const std::filesystem::path& file, const std::vector<uint64_t>& world_seeds,
+                            const std::string& world_spec) {
   LoadedScenario s;
   s.file = file;
   s.spec = LoadConfigFile<ScenarioSpec>(file);
+  // From the command line, a path is the caller's, not relative to the scenario.
+  if (!world_spec.empty())
+    s.spec.world.spec = world_spec.find('/') != std::string::npos || world_spec.ends_with(".yaml")
+                            ? std::filesystem::absolute(world_spec).string()
+                            : world_spec;
   const std::string source = file.string();
   const auto fail = [&](const std::string& key, const std::string& message) {
     throw InputError(fmt::format("{}: {}: {}", source, key, message));
@@ -34,7 +40,8 @@ LoadedScenario LoadScenario(const std::filesystem::path& file, const std::vector
   for (size_t i = 0; i < s.world_seeds.size(); ++i)
     for (size_t j = 0; j < i; ++j)
       if (s.world_seeds[i] == s.world_seeds[j]) fail("world.seeds", fmt::format("world seed {} is listed twice", s.world_seeds[i]));
-  if (s.spec.drive.directions.empty()) fail("drive.directions", "needs at least one of forward, reverse");
+  if (s.spec.drive.directions.empty() && s.spec.map.source != "pipeline")
+    fail("drive.directions", "needs at least one of forward, reverse (none: the pipeline's map alone)");
   if (s.spec.localization.landmark_fractions.empty()) fail("localization.landmark_fractions", "needs at least one fraction");
   if (s.spec.localization.seeds.empty()) fail("localization.seeds", "needs at least one seed");
   if (s.spec.drive.route != "loop" && s.spec.drive.laps != 1) fail("drive.laps", "laps are for route: loop only");

@@ -51,7 +51,8 @@ struct ScenarioDriveSpec {
   std::string robot = "wheelchair";
   std::string route = "loop";                        // loop, or A:B between destinations
   int laps = 1;                                      // of the loop
-  std::vector<std::string> directions = {"forward"}; // forward (the loop counter-clockwise) and/or reverse
+  // forward (the loop counter-clockwise) and/or reverse; none: the scenario is the map alone
+  std::vector<std::string> directions = {"forward"};
   uint64_t seed = 1;                                 // of the first drive; each further drive adds one
   // Sensors the localization does not use, not simulated (saves time and disk).
   std::vector<std::string> sensors_off = {"tof_left", "tof_right"};
@@ -123,8 +124,10 @@ struct LoadedScenario {
   std::vector<uint64_t> world_seeds;  // resolved: the file's, or the spec's own seed
 };
 
-// Reads and checks a scenario file; throws InputError naming file, line and key. `world_seeds`,
-// when given, replace the file's (a tuning or validation set from the command line).
-LoadedScenario LoadScenario(const std::filesystem::path& file, const std::vector<uint64_t>& world_seeds = {});
+// Reads and checks a scenario file; throws InputError naming file, line and key. `world_seeds`
+// and `world_spec`, when given, replace the file's (a tuning or validation set, another world,
+// from the command line).
+LoadedScenario LoadScenario(const std::filesystem::path& file, const std::vector<uint64_t>& world_seeds = {},
+                            const std::string& world_spec = "");
 
 }  // namespace sws::scenarios

@@ -25,6 +25,7 @@ struct RunCommandOptions {
   std::string scenario_file;
   std::string out_dir;
   std::string world_seeds;  // "1001-1010" or "1,2,5": replaces the file's
+  std::string world_spec;   // replaces the file's
   int jobs = std::max(1u, std::thread::hardware_concurrency());
 };
 
@@ -36,24 +37,9 @@ std::optional<double> TargetMedian1d(double fraction) {
   return std::nullopt;
 }
 
-void Run(const RunCommandOptions& o) {
-  const scenarios::LoadedScenario scenario =
-      scenarios::LoadScenario(o.scenario_file, o.world_seeds.empty() ? std::vector<uint64_t>{} : ParseSeedList(o.world_seeds, "--world-seeds"));
-  io::OutputDirectory out(o.out_dir);  // nothing appears in DIR unless the whole scenario ran
-  scenarios::ScenarioResult r;
-  {
-    std::unique_ptr<ProgressBar> bar;
-    std::string stage;
-    r = scenarios::RunScenario(scenario, out, o.jobs, [&](const std::string& s, double done, double total) {
-      if (s != stage) {
-        bar.reset();
-        bar = std::make_unique<ProgressBar>(s, s == "localize" ? "runs" : s.starts_with("record") ? "m" : "");
-        stage = s;
-      }
-      bar->Update(done, total);
-    });
-  }
-  const std::string table = scenarios::ScenarioTable(scenario, r);
+// The 1D errors per landmark fraction over every world, like the paper's Fig. 16.
+void WriteOneDErrorBoxPlot(const scenarios::LoadedScenario& scenario, const scenarios::ScenarioResult& r,
+                           const std::filesystem::path& file) {
   // The y axis spans the boxes and whiskers (as Fig. 16's); outliers beyond it are counted in the label.
   double top = 0.1;
   for (const scenarios::FractionSummary& f : r.by_fraction)
@@ -73,8 +59,11 @@ void Run(const RunCommandOptions& o) {
                                                              : fmt::format("{} world seeds", scenario.world_seeds.size()));
   style.y_label = "1D error (m)";
   style.reference_label = "target median";
-  sim::WriteBoxPlotPng(series, style, out.StagePath("one_d_error_boxplot.png"));
-  // Each drive seen from above: the true path, its GPS alone and the first localization of it (Fig. 2).
+  sim::WriteBoxPlotPng(series, style, file);
+}
+
+// Each drive seen from above: the true path, its GPS alone and the first localization of it (Fig. 2).
+void WriteDrivePictures(const scenarios::LoadedScenario& scenario, const scenarios::ScenarioResult& r, io::OutputDirectory& out) {
   for (const scenarios::DriveSummary& d : r.drives) {
     const auto run = std::find_if(r.runs.begin(), r.runs.end(), [&](const scenarios::ScenarioRun& x) {
       return x.world_seed == d.world_seed && x.drive == d.name;
@@ -91,11 +80,40 @@ void Run(const RunCommandOptions& o) {
     plot.title = fmt::format("{}: {}, world seed {} ({:.0f} m)", scenario.spec.name, d.name, d.world_seed, d.distance_m);
     sim::WriteTrajectoryPlotPng(tracks, plot, out.StagePath(scenarios::WorldFolder(d.world_seed) + "drives/" + d.name + ".png"));
   }
+}
+
+void Run(const RunCommandOptions& o) {
+  const scenarios::LoadedScenario scenario =
+      scenarios::LoadScenario(o.scenario_file, o.world_seeds.empty() ? std::vector<uint64_t>{} : ParseSeedList(o.world_seeds, "--world-seeds"),
+                              o.world_spec);
+  io::OutputDirectory out(o.out_dir);  // nothing appears in DIR unless the whole scenario ran
+  scenarios::ScenarioResult r;
+  {
+    std::unique_ptr<ProgressBar> bar;
+    std::string stage;
+    r = scenarios::RunScenario(scenario, out, o.jobs, [&](const std::string& s, double done, double total) {
+      if (s != stage) {
+        bar.reset();
+        bar = std::make_unique<ProgressBar>(s, s == "localize" ? "runs" : "");
+        stage = s;
+      }
+      bar->Update(done, total);
+    });
+  }
+  const std::string table = scenarios::ScenarioTable(scenario, r);
+  if (!r.runs.empty()) {
+    WriteOneDErrorBoxPlot(scenario, r, out.StagePath("one_d_error_boxplot.png"));
+    WriteDrivePictures(scenario, r, out);
+  }
   out.Add("metrics.json", scenarios::ScenarioMetrics(scenario, r).dump(2) + "\n");
   out.Add("table.md", table);
   out.Commit();
   std::printf("%s\n", table.c_str());
-  std::printf("paper (section 6.2, Fig. 16): sub-decimeter 1D error with 50 %% of the landmarks; 10 loops without a failure\n");
+  if (r.runs.empty()) {
+    std::printf("paper (section 6.1): 186 of 187 poles found, 32 false positives removed by hand, mean error 0.66 m (max 1.15)\n");
+  } else {
+    std::printf("paper (section 6.2, Fig. 16): sub-decimeter 1D error with 50 %% of the landmarks; 10 loops without a failure\n");
+  }
   std::printf("-> %s/ (metrics.json, table.md, one_d_error_boxplot.png; per world world_seed_N/ with map/, drives/ with a picture of each, runs/) in %.0f s\n",
               o.out_dir.c_str(), r.wall_s);
 }
@@ -107,6 +125,7 @@ void AddRunCommand(CLI::App& app) {
   CLI::App* c = app.add_subcommand("run", "Run a scenario: world, map, the chair's drives, localization at each landmark fraction");
   c->add_option("scenario", o->scenario_file, "Scenario YAML (scenarios/*.yaml; docs/scenarios.md)")->required();
   c->add_option("--out", o->out_dir, "Output folder (written only when the whole scenario ran)")->required();
+  c->add_option("--world", o->world_spec, "World spec to run in, replacing the file's world.spec: a shipped world's name or a YAML file");
   c->add_option("--world-seeds", o->world_seeds,
                 "World seeds to run in, replacing the file's world.seeds: a list (1,2,5) or a range (1001-1010)");
   c->add_option("--jobs", o->jobs, "Worlds prepared, then localization runs, at a time")->check(CLI::Range(1, 64))->capture_default_str();
