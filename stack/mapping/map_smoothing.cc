@@ -5,39 +5,63 @@
 
 #include "stack/common/map_frame.h"
 #include "stack/mapping/landmark_map_v1.h"
+#include "stack/localization/wheel_gyro_odometry.h"
 #include "stack/mapping/pose_landmark_graph.h"
 #include "stack/msgs/gps_fix.h"
+#include "stack/msgs/imu.h"
 #include "stack/msgs/wheel_ticks.h"
 
 namespace sws::mapping {
 
 namespace {
 
-// Encoder dead reckoning: the 2D pose D(t) in an arbitrary start frame at every tick, with the
-// distance travelled and the angle turned so far; D(a)^-1 D(b) is the odometry from a to b.
+// Dead reckoning by gyrodometry (the chair's odometry, WheelGyroOdometry: the encoders' heading
+// but where a wheel slips, when the gyro's): the 2D pose D(t) in an arbitrary start frame at
+// every tick, with the distance travelled and the angle turned so far; D(a)^-1 D(b) is the
+// odometry from a to b. A wheel that slips as the trike starts from a crossing turns the
+// encoders' heading by 15 mrad in a step, which the smoother's tight heading model would
+// spread over everything after it.
 class DeadReckoning {
  public:
   DeadReckoning(const io::LogReader& log, const TrikeGeometry& geometry, const PoseTrack& track,
-                const std::string& stream) {
-    std::optional<msgs::WheelTicks> last;
-    for (const msgs::WheelTicks& t : log.Read<msgs::WheelTicks>(stream)) {
-      if (last && t.stamp > stamps_.back()) {
-        const WheelStep step = EncoderStep(*last, t, geometry);
-        const double da = step.turn_rad;
-        // On a grade the wheels roll further than the trike moves in the plane: project with
-        // the estimated pitch (Eq. 1's cos(beta)).
-        const double dl = step.distance_m * std::cos(track.At(t.stamp).state(4));
-        poses_.push_back(poses_.back() * Rigid2d(dl * std::cos(da / 2), dl * std::sin(da / 2), da));
-        travelled_.push_back(travelled_.back() + std::abs(dl));
-        turned_.push_back(turned_.back() + std::abs(da));
-        stamps_.push_back(t.stamp);
-      } else if (!last) {
-        stamps_.push_back(t.stamp);
+                const TrikeStreams& streams, bool use_gyro) {
+    localization::WheelGyroOdometryConfig config;
+    config.wheel_radius_m = geometry.wheel_radius_m;
+    config.track_width_m = geometry.track_width_m;
+    config.use_gyro = use_gyro && log.FindStream(streams.imu) != nullptr;
+    // The encoders' track is the trike's own (no caster scrub); learnt from a gyro biased by a
+    // milliradian per second it would turn every corner by a percent.
+    config.track_time_constant_s = 0.0;
+    localization::WheelGyroOdometry odometry(config);
+    // The gyro first where both have a reading at one time: a step uses the readings up to its end.
+    std::vector<std::string> inputs = {streams.wheel_ticks};
+    if (config.use_gyro) inputs.insert(inputs.begin(), streams.imu);
+    io::LogCursor cursor = log.Merge(inputs);
+    while (std::optional<io::LogRecord> record = cursor.Next()) {
+      if (const auto* imu = std::get_if<msgs::Imu>(&record->message)) {
+        odometry.AddImu(*imu);
+        continue;
+      }
+      const auto* t = std::get_if<msgs::WheelTicks>(&record->message);
+      if (!t) continue;
+      const std::optional<localization::OdometryStep> step = odometry.AddTicks(*t);
+      if (stamps_.empty()) {
+        stamps_.push_back(t->stamp);
         poses_.emplace_back();
         travelled_.push_back(0.0);
         turned_.push_back(0.0);
+        continue;
       }
-      last = t;
+      if (!step || t->stamp <= stamps_.back()) continue;
+      const double dt = (step->to - step->from).seconds();
+      const double da = step->omega_radps * dt;
+      // On a grade the wheels roll further than the trike moves in the plane: project with
+      // the estimated pitch (Eq. 1's cos(beta)).
+      const double dl = step->v_mps * dt * std::cos(track.At(t->stamp).state(4));
+      poses_.push_back(poses_.back() * Rigid2d(dl * std::cos(da / 2), dl * std::sin(da / 2), da));
+      travelled_.push_back(travelled_.back() + std::abs(dl));
+      turned_.push_back(turned_.back() + std::abs(da));
+      stamps_.push_back(t->stamp);
     }
   }
   bool empty() const { return stamps_.size() < 2; }
@@ -77,7 +101,7 @@ MapRefinementResult SmoothMap(const io::LogReader& log, const TrikeGeometry& geo
                               const std::vector<Anchor>& anchors, const std::vector<RearScan>& rear,
                               const MapSmoothingConfig& config, bool correct_half_view_centroid,
                               const TrikeStreams& streams, MapSmoothingStats* stats) {
-  const DeadReckoning odometry(log, geometry, track, streams.wheel_ticks);
+  const DeadReckoning odometry(log, geometry, track, streams, config.gyrodometry);
 
   // Keyframes on a fixed grid over the track; a measurement at t sits on the nearest keyframe k,
   // carried there by the odometry D(t_k)^-1 D(t) (a fraction of a metre: millimetres of error).
@@ -185,7 +209,7 @@ MapRefinementResult SmoothMap(const io::LogReader& log, const TrikeGeometry& geo
     // (Re-)associate the rear detections with the landmarks at the current estimate.
     stats->rear_observations = stats->rear_unassociated = 0;
     rear_support.assign(position.size(), 0);
-    for (const Sighting& s : back) {
+    for (const Sighting& s : pass >= config.rear_from_pass ? back : std::vector<Sighting>{}) {
       const Eigen::Vector2d at = poses[static_cast<size_t>(s.keyframe)] * s.body_xy;
       int best = -1;
       double best_distance = config.association_radius_m;

@@ -21,6 +21,9 @@
 namespace sws::mapping {
 
 struct MapSmoothingConfig {
+  // The odometry between keyframes: gyrodometry (the encoders' heading but where a wheel
+  // slips, the gyro's; WheelGyroOdometry) or, false, the encoders alone.
+  bool gyrodometry = true;
   double keyframe_interval_s = 0.25;  // a pose variable every this often; measurements between
                                       // keyframes are moved onto the nearest by the odometry
   // Encoder odometry noise between keyframes (per metre travelled, per radian turned).
@@ -46,6 +49,12 @@ struct MapSmoothingConfig {
   // and 5 the v2 mean error is 0.19 and 0.18 m with 0.5 m, 0.116 and 0.110 m with 0.65-1.0 m.
   double association_radius_m = 0.8;
   int association_passes = 3;
+  // The rear detections are associated from this pass on, at an estimate that the side
+  // sightings, the anchors and the odometry have already settled (0: from the first pass, at
+  // M_v1's track). The track is a filter's: before its first anchor fix it can be metres off,
+  // and the rear detections associated there, each 5 cm sure, held the start of the drive
+  // there against every anchor.
+  int rear_from_pass = 1;
   // Between passes, landmarks closer than merge_radius_m (m) whose signatures differ by at most
   // merge_signature_m are merged (true poles stand at least 0.46 m apart in the generated worlds).
   double merge_radius_m = 0.3;
@@ -68,6 +77,7 @@ struct MapSmoothingConfig {
 
   template <class A>
   void Visit(A& a) {
+    a("gyrodometry", gyrodometry);
     a("keyframe_interval_s", keyframe_interval_s, {0.01, 10.0});
     a("linear_sigma_per_m", linear_sigma_per_m, {1e-6, 1.0});
     a("lateral_sigma_per_m", lateral_sigma_per_m, {1e-6, 1.0});
@@ -80,6 +90,7 @@ struct MapSmoothingConfig {
     a("huber_k", huber_k, {0.0, 100.0});
     a("association_radius_m", association_radius_m, {0.0, 10.0});
     a("association_passes", association_passes, {1, 20});
+    a("rear_from_pass", rear_from_pass, {0, 19});
     a("merge_radius_m", merge_radius_m, {0.0, 10.0});
     a("merge_signature_m", merge_signature_m, {0.0, 10.0});
     a("anchor_huber_k", anchor_huber_k, {0.0, 100.0});
