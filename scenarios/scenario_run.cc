@@ -96,6 +96,7 @@ PreparedWorld PrepareWorld(const LoadedScenario& scenario, uint64_t world_seed, 
   const MapFrame frame(p.spec.origin);
   out.Add(dir + "world/landmarks.geojson", worlds::LandmarksGeoJson(world).dump(1) + "\n");
   out.Add(dir + "world/route.geojson", worlds::RouteGeoJson(world).dump(1) + "\n");
+  out.Add(dir + "world/distractors.geojson", worlds::DistractorsGeoJson(world).dump(1) + "\n");  // for `sws map eval`'s causes
   out.Add(dir + "world/world.json", worlds::WorldSummary(world).dump(2) + "\n");
   double units = 0;
 

@@ -134,6 +134,7 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const 
   const int n = config.window_scans, step = std::max(1, config.window_scans / 2);
   std::deque<RegisteredScan> scans;  // the current window's scans
   std::vector<LandmarkCandidate> candidates;
+  std::vector<std::pair<int, Eigen::Vector2d>> at_wall_seen;  // window, centroid of each pole rejected at a wall
   int window_index = 0;
 
   auto process_window = [&]() {
@@ -185,20 +186,23 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const 
     stats.clusters += static_cast<int>(clusters.size());
     // Walls: clusters at least wall_min_extent_m long over the ground and wall_min_height_m tall
     // (facades, seen through glass between the mullions that occlude them in pieces).
-    std::vector<const WindowCluster*> walls;
+    std::vector<const WindowCluster*> walls, short_walls;
     for (const WindowCluster& w : clusters) {
       Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e30f), hi = Eigen::Vector3f::Constant(-1e30f);
       for (int i : w.indices) {
         lo = lo.cwiseMin(above[i]);
         hi = hi.cwiseMax(above[i]);
       }
-      if ((hi - lo).head<2>().norm() >= config.wall_min_extent_m && hi.z() - lo.z() >= config.wall_min_height_m) walls.push_back(&w);
+      const double extent = (hi - lo).head<2>().norm();
+      if (hi.z() - lo.z() < config.wall_min_height_m) continue;
+      if (extent >= config.wall_min_extent_m) walls.push_back(&w);
+      if (extent >= config.thin_pole_wall_min_extent_m) short_walls.push_back(&w);
     }
     // Whether a wall other than `exclude` has a point within wall_clearance_m of xy (a mullion in
     // front of its glass).
-    const auto against_wall = [&](const WindowCluster* exclude, const Eigen::Vector2d& xy) {
+    const auto against_wall = [&](const WindowCluster* exclude, const Eigen::Vector2d& xy, bool thin) {
       const float r2 = static_cast<float>(config.wall_clearance_m * config.wall_clearance_m);
-      for (const WindowCluster* w : walls) {
+      for (const WindowCluster* w : thin ? short_walls : walls) {
         if (w == exclude) continue;
         for (int i : w->indices)
           if ((above[i].head<2>() - xy.cast<float>()).squaredNorm() < r2) return true;
@@ -221,7 +225,7 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const 
       const perception::GateVerdict verdict = perception::CheckPoleGates(shape, config.gates);
       const bool at_edge = first < config.edge_scans || last > last_scan - config.edge_scans;
       const bool at_wall = config.reject_at_wall && verdict == perception::GateVerdict::kPole && !at_edge &&
-                           against_wall(&parent, shape.centroid.head<2>());
+                           against_wall(&parent, shape.centroid.head<2>(), shape.signature_m <= config.wall_neighbour_max_signature_m);
       const bool at_edge_rejected = config.reject_window_edges && at_edge;
       if (stats.trace && shape.height_m > 0.3 && (!stem || verdict == perception::GateVerdict::kPole))
         stats.trace->push_back({shape.centroid, pose, stream, window_index,
@@ -236,6 +240,7 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const 
       }
       if (at_wall) {
         ++stats.wall_rejected;
+        at_wall_seen.push_back({window_index, shape.centroid.head<2>()});
         return verdict;
       }
       if (!stem) ++stats.verdicts[std::string(perception::GateVerdictName(verdict))];
@@ -303,6 +308,20 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const 
     }
   }
   if (!scans.empty() && (!full_once || since_window > 0)) process_window();  // the tail
+  // A thin pole that an overlapping window found against a wall stands at that wall: the facade
+  // behind a glass front is seen in pieces between its mullions, and a window that sees only
+  // short pieces took the mullion for a street pole. (A tree by a facade is thicker.)
+  if (config.reject_at_wall) {
+    std::erase_if(candidates, [&](const LandmarkCandidate& c) {
+      if (c.signature_m > config.wall_neighbour_max_signature_m) return false;
+      for (const auto& [window, xy] : at_wall_seen)
+        if (std::abs(window - c.window) <= 1 && (xy - c.centroid_m.head<2>()).norm() < config.duplicate_radius_m) {
+          ++stats.wall_rejected;
+          return true;
+        }
+      return false;
+    });
+  }
   return candidates;
 }
 

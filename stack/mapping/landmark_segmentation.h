@@ -45,6 +45,10 @@ struct LandmarkSegmentationConfig {
   double wall_clearance_m = 0.7;
   double wall_min_extent_m = 1.0;
   double wall_min_height_m = 1.2;
+  // A pole no thicker than this (a mullion, a sign) is against a wall already at a wall piece
+  // thin_pole_wall_min_extent_m long, and is dropped too when an overlapping window rejected it.
+  double wall_neighbour_max_signature_m = 0.07;
+  double thin_pole_wall_min_extent_m = 0.75;
   // A cluster that fails the gates is searched for poles whose foot is cluttered (a chained
   // bike, a bench against a pole): its part above stem_band_bottom_m (over bikes, benches, bins
   // and hydrants) is clustered again, and the cluster's points under each pole-shaped part (its
@@ -74,6 +78,8 @@ struct LandmarkSegmentationConfig {
     a("wall_clearance_m", wall_clearance_m, {0.0, 10.0});
     a("wall_min_extent_m", wall_min_extent_m, {0.0, 100.0});
     a("wall_min_height_m", wall_min_height_m, {0.0, 100.0});
+    a("wall_neighbour_max_signature_m", wall_neighbour_max_signature_m, {0.0, 10.0});
+    a("thin_pole_wall_min_extent_m", thin_pole_wall_min_extent_m, {0.0, 100.0});
     a("recover_stems", recover_stems);
     a("stem_band_bottom_m", stem_band_bottom_m, {0.0, 10.0});
     a("stem_column_margin_m", stem_column_margin_m, {0.0, 1.0});
