@@ -114,7 +114,7 @@ PreparedWorld PrepareWorld(const LoadedScenario& scenario, uint64_t world_seed, 
     RecordRun(trike, [&](double done, double total) { progress("record trike lap", units + done / std::max(total, 1e-9)); });
     progress("build map", ++units);
     const std::filesystem::path anchors_file = out.StagePath(dir + "world/anchors.yaml");
-    io::WriteFileAtomically(anchors_file, worlds::AnchorsYaml(world, 0.3));
+    io::WriteFileAtomically(anchors_file, worlds::AnchorsYaml(world));
     const io::LogReader log(trike.out);
     const mapping::MapBuildResult built = mapping::BuildMap(log, mapping::MapBuildConfig{}, mapping::LoadAnchors(anchors_file, frame).anchors,
                                                             [&](const std::string&, double f) { progress("build map", units + f); });

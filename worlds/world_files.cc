@@ -56,40 +56,51 @@ Json DistractorsGeoJson(const World& world) {
                                {{"name", world.spec.name}, {"seed", world.seed}, {"kind", "ground_truth_distractors"}});
 }
 
-std::string AnchorsYaml(const World& world, double sigma_m) {
-  // Block corners within a few metres of the loop: where the paper tagged one landmark each,
-  // the tree or lamp post nearest the corner.
+std::string AnchorsYaml(const World& world) {
+  const AnchorsSpec& spec = world.spec.anchors;
   RandomStream random(world.seed, "anchors");
   std::string out = fmt::format(
-      "# Satellite-tagged landmarks for the map refinement (paper section 4.3): one pole near each\n"
-      "# block corner the loop passes, its position perturbed like a click on a satellite image\n"
-      "# (sigma {} m per axis). Written by `sws world generate`; truth_pole_id is for evaluation only.\n"
+      "# Satellite-tagged landmarks for the map refinement (paper section 4.3): the tree or lamp post\n"
+      "# nearest each block corner the loop passes and nearest every {} m of the loop between them\n"
+      "# (0: corners only), its position perturbed like a click on a satellite image (sigma {} m per\n"
+      "# axis). Written by `sws world generate`; truth_pole_id is for evaluation only.\n"
       "world: {}\nseed: {}\nanchors:\n",
-      sigma_m, world.spec.name, world.seed);
+      spec.spacing_m, spec.sigma_m, world.spec.name, world.seed);
   std::set<int> used;
   int count = 0;
+  // The tree or lamp post (what one can click on a satellite image: crowns, shadows) nearest
+  // `at` within reach_m, not yet tagged, neither chained nor bagged.
+  const auto tag = [&](const Eigen::Vector2d& at, double reach_m, const std::string& place) {
+    const Pole* best = nullptr;
+    for (const Pole& p : world.poles) {
+      const double d = (p.position - at).norm();
+      const bool visible_from_above = p.type == PoleType::kTree || p.type == PoleType::kLampPost;
+      if (d < reach_m && visible_from_above && !used.count(p.id) && !p.bike_chained && !p.bagged &&
+          (!best || d < (best->position - at).norm()))
+        best = &p;
+    }
+    if (!best) return;
+    used.insert(best->id);
+    const Eigen::Vector2d clicked = best->position + Eigen::Vector2d(random.Normal(0, spec.sigma_m), random.Normal(0, spec.sigma_m));
+    const LatLon ll = world.frame.ToGeographic(clicked);
+    out += fmt::format(
+        "  - name: \"{}, {} {}\"\n    latitude_deg: {:.9f}\n    longitude_deg: {:.9f}\n"
+        "    sigma_m: {}\n    truth_pole_id: {}\n",
+        place, PoleTypeName(best->type), best->id, ll.latitude_deg, ll.longitude_deg, spec.sigma_m, best->id);
+    ++count;
+  };
   for (const Block& b : world.blocks) {
     const Eigen::Vector2d lo = b.curb_box.min(), hi = b.curb_box.max();
     for (const Eigen::Vector2d& corner : {lo, Eigen::Vector2d(hi.x(), lo.y()), hi, Eigen::Vector2d(lo.x(), hi.y())}) {
       if (world.loop.empty() || world.NearestOnLoop(corner).second > 4.0) continue;
-      const Pole* best = nullptr;
-      for (const Pole& p : world.poles) {
-        const double d = (p.position - corner).norm();
-        // Trees and lamp posts: what one can click on a satellite image (crowns, shadows).
-        const bool visible_from_above = p.type == PoleType::kTree || p.type == PoleType::kLampPost;
-        if (d < 15.0 && visible_from_above && !used.count(p.id) && !p.bike_chained && !p.bagged &&
-            (!best || d < (best->position - corner).norm()))
-          best = &p;
-      }
-      if (!best) continue;
-      used.insert(best->id);
-      const Eigen::Vector2d clicked = best->position + Eigen::Vector2d(random.Normal(0, sigma_m), random.Normal(0, sigma_m));
-      const LatLon ll = world.frame.ToGeographic(clicked);
-      out += fmt::format(
-          "  - name: \"block {},{} corner, {} {}\"\n    latitude_deg: {:.9f}\n    longitude_deg: {:.9f}\n"
-          "    sigma_m: {}\n    truth_pole_id: {}\n",
-          b.column, b.row, PoleTypeName(best->type), best->id, ll.latitude_deg, ll.longitude_deg, sigma_m, best->id);
-      ++count;
+      tag(corner, 15.0, fmt::format("block {},{} corner", b.column, b.row));
+    }
+  }
+  if (spec.spacing_m > 0 && !world.loop.empty()) {
+    const int stations = static_cast<int>(std::floor(world.loop_length_m / spec.spacing_m));
+    for (int i = 0; i < stations; ++i) {
+      const double s = (i + 0.5) * spec.spacing_m;
+      tag(world.LoopPoint(s), spec.spacing_m / 2, fmt::format("loop at {:.0f} m", s));
     }
   }
   if (count == 0) out += "  []\n";

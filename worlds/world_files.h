@@ -16,9 +16,10 @@ nlohmann::ordered_json RouteGeoJson(const World& world);
 // A Point per distractor (facade corners, window and door supports, fence posts, people, benches,
 // bikes): what a pole detector may mistake for a pole. `sws map eval` names false positives by it.
 nlohmann::ordered_json DistractorsGeoJson(const World& world);
-// anchors.yaml: the tree or lamp post nearest each block corner the loop passes, its position perturbed by
+// anchors.yaml as the spec's `anchors` says (AnchorsSpec): the tree or lamp post nearest each
+// block corner the loop passes and every spacing_m of the loop, its position perturbed by
 // N(0, sigma_m^2) per axis like a click on a satellite image (seeded by the world seed).
-std::string AnchorsYaml(const World& world, double sigma_m);
+std::string AnchorsYaml(const World& world);
 // Summary figures of the world (world.json).
 nlohmann::ordered_json WorldSummary(const World& world);
 

@@ -219,6 +219,22 @@ struct RouteSpec {
   }
 };
 
+// The satellite-tagged landmarks `sws world generate` writes to anchors.yaml (paper section 4.3):
+// the tree or lamp post nearest each block corner the loop passes (the paper's one per corner)
+// and, between them, the one nearest every spacing_m of the loop, each clicked with sigma_m of
+// error per axis. The map is registered to them: its offset is their mean error, about
+// sigma_m / sqrt(count) per axis.
+struct AnchorsSpec {
+  double sigma_m = 0.3;
+  double spacing_m = 20.0;  // 0: the corners only
+
+  template <class A>
+  void Visit(A& a) {
+    a("sigma_m", sigma_m, {0.0, 100.0});
+    a("spacing_m", spacing_m, {0.0, 10000.0});
+  }
+};
+
 struct WorldSpec {
   std::string name;
   std::string description;
@@ -233,6 +249,7 @@ struct WorldSpec {
   std::vector<DestinationSpec> destinations;
   std::vector<ClosureSpec> closures;
   RouteSpec route;
+  AnchorsSpec anchors;
   WorldChangesSpec changes;  // what changed since the map was made (world_changes.h)
 
   template <class A>
@@ -250,6 +267,7 @@ struct WorldSpec {
     a("destinations", destinations);
     a("closures", closures);
     a("route", route);
+    a("anchors", anchors);
     a("changes", changes);
   }
 };

@@ -23,12 +23,13 @@ struct GenerateOptions {
   std::string spec_file;
   std::string out_dir;
   std::optional<uint64_t> seed;
-  double anchor_sigma_m = 0.3;
+  std::optional<double> anchor_sigma_m;  // replaces the spec's anchors.sigma_m
 };
 
 void RunGenerate(const GenerateOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const worlds::WorldSpec spec = worlds::LoadWorldSpec(o.spec_file);
+  worlds::WorldSpec spec = worlds::LoadWorldSpec(o.spec_file);
+  if (o.anchor_sigma_m) spec.anchors.sigma_m = *o.anchor_sigma_m;
   const uint64_t seed = o.seed.value_or(spec.seed);
   const worlds::World world = worlds::GenerateWorld(spec, seed);
   const std::string mjcf = worlds::WorldToMjcf(world);
@@ -40,7 +41,7 @@ void RunGenerate(const GenerateOptions& o) {
   out.Add("landmarks.geojson", worlds::LandmarksGeoJson(world).dump(1) + "\n");
   out.Add("route.geojson", worlds::RouteGeoJson(world).dump(1) + "\n");
   out.Add("distractors.geojson", worlds::DistractorsGeoJson(world).dump(1) + "\n");
-  out.Add("anchors.yaml", worlds::AnchorsYaml(world, o.anchor_sigma_m));
+  out.Add("anchors.yaml", worlds::AnchorsYaml(world));
   out.Add("world.json", summary.dump(2) + "\n");
   out.Commit();
   spdlog::info("generated {} in {:.3f} s", spec.name, generate_s);
@@ -90,9 +91,9 @@ void AddWorldCommand(CLI::App& app) {
   gen->add_option("spec", generate->spec_file, "World spec YAML (e.g. worlds/lehigh_loop.yaml)")->required();
   gen->add_option("--out", generate->out_dir, "Output folder (created if missing)")->required();
   gen->add_option("--world-seed", generate->seed, "World seed: the layout of poles, buildings and walkers (default: the spec's seed)");
-  gen->add_option("--anchor-sigma", generate->anchor_sigma_m, "Std. dev. of the anchors' satellite-click error per axis (m)")
-      ->check(CLI::Range(0.0, 10.0))
-      ->default_val(0.3);
+  gen->add_option("--anchor-sigma", generate->anchor_sigma_m,
+                  "Std. dev. of the anchors' satellite-click error per axis (m; default: the spec's anchors.sigma_m, 0.3)")
+      ->check(CLI::Range(0.0, 10.0));
   gen->callback([generate] { RunGenerate(*generate); });
 
   auto render = std::make_shared<RenderOptions>();
