@@ -7,6 +7,12 @@
 
 namespace sws::app {
 
+// Thrown by a handler that finished its work but must end with another exit status than 0 (the
+// map build whose self-check does not trust its map: 3). main returns `code`.
+struct ExitStatus {
+  int code = 0;
+};
+
 void AddWorldCommand(CLI::App& app);
 void AddSimCommand(CLI::App& app);
 void AddLogCommand(CLI::App& app);

@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
   } catch (const sws::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
+  } catch (const sws::app::ExitStatus& e) {
+    return e.code;
   }
   return 0;
 }

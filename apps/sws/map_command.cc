@@ -149,6 +149,7 @@ void RunBuild(const BuildOptions& o) {
                       {"wall_s", RoundTo(wall_s, 1e-3)},
                       {"speed_vs_real_time", RoundTo(r.log_duration_s / std::max(wall_s, 1e-9), 1e-2)},
                       {"config", JsonArchive::ToJson(config)}};
+  summary["quality"] = r.quality.ToJson();
   summary["route"] = mapping::RouteSummaryJson(r.route);
   summary["route"]["annotations"] = o.annotations_file;
   out.Add("landmarks_v1.geojson", mapping::LandmarkMapGeoJson(frame, r.v1, "landmark_map_v1", identity).dump(1) + "\n");
@@ -202,7 +203,21 @@ void RunBuild(const BuildOptions& o) {
                    {"speed_vs_real_time", RoundTo(r.log_duration_s / std::max(wall_s, 1e-9), 1e-2)}, {"stage_s", stages}};
   last["route_nodes"] = r.route.nodes.size();
   last["route_edges"] = r.route.edges.size();
+  last["trusted"] = r.quality.trusted;
+  if (r.quality.assessed) {
+    const mapping::MapQuality& q = r.quality;
+    const std::string closure =
+        q.closure_checked ? fmt::format("; lap closure: {} of {} poles seen again", q.closure_seen, q.closure_poles) : "";
+    std::printf("  self-check: %s (anchors %.2f sigma RMS per axis, worst %.2f m; sightings %.3f m p95%s)\n",
+                q.trusted ? "trusted" : "NOT TRUSTED", q.anchor_rms_sigmas, q.anchor_max_residual_m, q.sighting_p95_m,
+                closure.c_str());
+  }
   std::printf("%s\n", last.dump().c_str());
+  if (!r.quality.trusted) {
+    for (const std::string& w : r.quality.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    std::fprintf(stderr, "warning: the map in %s is not to be trusted (map.json: quality); exit status 3\n", o.out_dir.c_str());
+    throw ExitStatus{3};
+  }
 }
 
 struct EvalOptions {

@@ -1,5 +1,6 @@
 #include "stack/mapping/map_builder.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <tuple>
@@ -140,6 +141,14 @@ MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, 
     r.refined.anchors = static_cast<int>(anchors.size());  // RefineMap saw only the tagged ones
   }
   r.v2 = RemoveFenceRows(r.refined.v2, config.fence_rows, &r.fence_rejected);
+  if (config.refinement_method == "smoother") {
+    MapQualityEvidence evidence = r.refined.quality_evidence;
+    for (const Anchor& a : anchors) {  // the ones TagAnchors found no landmark for
+      const bool tagged = std::any_of(r.tagged_anchors.begin(), r.tagged_anchors.end(), [&](const Anchor& t) { return t.name == a.name; });
+      if (!tagged) evidence.anchors.push_back({a.name, a.position_m, a.sigma_m, false, 0.0});
+    }
+    r.quality = AssessMapQuality(evidence, config.quality);
+  }
   r.refinement = config.refinement_method;
   if (!truth.empty() && !r.refined.trajectory.empty()) {
     double sum = 0, worst = 0;

@@ -11,6 +11,7 @@
 #include "stack/mapping/fence_rows.h"
 #include "stack/mapping/landmark_map_v1.h"
 #include "stack/mapping/landmark_segmentation.h"
+#include "stack/mapping/map_quality.h"
 #include "stack/mapping/map_refinement.h"
 #include "stack/mapping/map_smoothing.h"
 #include "stack/mapping/route_generation.h"
@@ -37,6 +38,7 @@ struct MapBuildConfig {
   int anchor_fix_passes = 2;  // tag, fix, rebuild v1; again on the better v1
   FenceRowConfig fence_rows;    // rows of thin posts are dropped from M_v2
   RouteGenerationConfig route;  // the route network (section 4.4)
+  MapQualityConfig quality;     // the self-check (map_quality.h)
 
   template <class A>
   void Visit(A& a) {
@@ -51,6 +53,7 @@ struct MapBuildConfig {
     a("anchor_fix_passes", anchor_fix_passes, {1, 10});
     a("fence_rows", fence_rows);
     a("route", route);
+    a("quality", quality);
   }
 };
 
@@ -70,6 +73,7 @@ struct MapBuildResult {
   // Each naming the v1 landmark TagAnchors chose; the smoother tags them again between its
   // passes, so v2 may pin an anchor to a neighbour of that landmark.
   std::vector<Anchor> tagged_anchors;
+  MapQuality quality;  // the self-check, without ground truth
   std::map<std::string, double> stage_s;  // wall time per stage
   double log_duration_s = 0.0;
   // Against the log's ground_truth stream when it has one (simulated logs): xy error of the

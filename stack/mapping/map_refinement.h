@@ -7,6 +7,7 @@
 
 #include "stack/io/swslog_reader.h"
 #include "stack/mapping/ekf_slam.h"
+#include "stack/mapping/map_quality.h"
 #include "stack/mapping/landmark.h"
 #include "stack/mapping/pose_track.h"
 #include "stack/mapping/trike_log.h"
@@ -92,6 +93,8 @@ struct MapRefinementResult {
   int anchors = 0, anchors_tagged = 0, anchors_used = 0;
   // With a trace: every rear-lidar detection placed in the map with the v1 pose.
   std::vector<Eigen::Vector2d> detections_on_v1;
+  // For the self-check (refinement "smoother" only; empty from the EKF SLAM).
+  MapQualityEvidence quality_evidence;
 };
 
 // The rear lidar's pole detections of one scan that passed the ground and static-object tests

@@ -197,6 +197,7 @@ MapRefinementResult SmoothMap(const io::LogReader& log, const TrikeGeometry& geo
   const Eigen::Matrix2d rear_covariance = Eigen::Matrix2d::Identity() * config.rear_sigma_m * config.rear_sigma_m;
   std::vector<Eigen::Matrix2d> covariance;
   std::vector<int> rear_support;  // per landmark: rear detections associated with it (this pass)
+  std::vector<int> rear_group(back.size(), -1);  // per rear detection: its landmark (this pass), -1: none
   for (int pass = 0; pass < config.association_passes; ++pass) {
     PoseLandmarkGraph graph;
     for (const Rigid2d& p : poses) graph.AddPose(p);
@@ -209,7 +210,9 @@ MapRefinementResult SmoothMap(const io::LogReader& log, const TrikeGeometry& geo
     // (Re-)associate the rear detections with the landmarks at the current estimate.
     stats->rear_observations = stats->rear_unassociated = 0;
     rear_support.assign(position.size(), 0);
-    for (const Sighting& s : pass >= config.rear_from_pass ? back : std::vector<Sighting>{}) {
+    rear_group.assign(back.size(), -1);
+    for (size_t b = 0; pass >= config.rear_from_pass && b < back.size(); ++b) {
+      const Sighting& s = back[b];
       const Eigen::Vector2d at = poses[static_cast<size_t>(s.keyframe)] * s.body_xy;
       int best = -1;
       double best_distance = config.association_radius_m;
@@ -222,6 +225,7 @@ MapRefinementResult SmoothMap(const io::LogReader& log, const TrikeGeometry& geo
         continue;
       }
       graph.AddObservation(s.keyframe, best, s.body_xy, rear_covariance, config.huber_k);
+      rear_group[b] = best;
       ++stats->rear_observations;
       ++rear_support[static_cast<size_t>(best)];
     }
@@ -320,6 +324,39 @@ MapRefinementResult SmoothMap(const io::LogReader& log, const TrikeGeometry& geo
     l.height_m = std::max(l.height_m, v1[j].height_m);
   }
   for (size_t k = 0; k < keyframes.size(); ++k) r.trajectory.push_back({keyframes[k], poses[k]});
+  // The self-check's evidence (map_quality.h), at the refined estimate.
+  MapQualityEvidence& evidence = r.quality_evidence;
+  const auto since_start = [&](int keyframe) { return (keyframes[static_cast<size_t>(keyframe)] - keyframes.front()).seconds(); };
+  for (size_t i = 0; i < anchors.size(); ++i) {
+    MapQualityEvidence::AnchorResidual a{anchors[i].name, anchors[i].position_m, anchors[i].sigma_m, anchor_group[i] >= 0, 0.0};
+    if (a.tagged) a.residual_m = (position[static_cast<size_t>(anchor_group[i])] - anchors[i].position_m).norm();
+    evidence.anchors.push_back(a);
+  }
+  std::vector<MapQualityEvidence::RefinedLandmark> seen(position.size());
+  std::vector<bool> sighted(position.size(), false);
+  for (const Sighting& s : side) {
+    const size_t g = static_cast<size_t>(group[static_cast<size_t>(s.v1_index)]);
+    evidence.sighting_residuals_m.push_back((poses[static_cast<size_t>(s.keyframe)] * s.body_xy - position[g]).norm());
+    const double t = since_start(s.keyframe);
+    seen[g].first_seen_s = sighted[g] ? std::min(seen[g].first_seen_s, t) : t;
+    seen[g].last_seen_s = sighted[g] ? std::max(seen[g].last_seen_s, t) : t;
+    sighted[g] = true;
+  }
+  for (size_t b = 0; b < back.size(); ++b) {
+    if (rear_group[b] < 0) continue;
+    MapQualityEvidence::RefinedLandmark& l = seen[static_cast<size_t>(rear_group[b])];
+    const double t = since_start(back[b].keyframe);
+    if (l.first_rear_s < 0 || t < l.first_rear_s) l.first_rear_s = t;
+  }
+  for (size_t g = 0; g < position.size(); ++g) {
+    if (output_index[g] < 0) continue;  // not in M_v2
+    const Landmark& l = r.v2[static_cast<size_t>(output_index[g])];
+    seen[g].position_m = l.position_m;
+    seen[g].signature_m = l.signature_m;
+    seen[g].height_m = l.height_m;
+    evidence.landmarks.push_back(seen[g]);
+  }
+  for (size_t k = 0; k < poses.size(); ++k) evidence.poses.push_back({since_start(static_cast<int>(k)), poses[k]});
   stats->keyframes = static_cast<int>(keyframes.size());
   stats->gps_fixes = static_cast<int>(fixes.size());
   stats->side_observations = static_cast<int>(side.size());

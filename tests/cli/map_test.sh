@@ -3,7 +3,7 @@
 # JSON keys, the same log gives the same map, and bad input (empty log, a log without the side
 # lidars, an anchor naming an unknown landmark, anchors or truth of another world seed, a bad route annotations file or one that does not
 # fit the drive, an unwritable output) gives exit code 2, a message naming what is wrong, and no
-# map folder.
+# map folder; a map whose self-check fails (a misclicked anchor) is written with exit status 3.
 set -u
 sws="$1"
 source "$(dirname "$0")/common.sh"
@@ -57,6 +57,23 @@ expect_error "annotation off the drive" "$tmp/m7" "crossings\[0\] 'far away': fr
   map build "$tmp/trike.swslog" --out "$tmp/m7" --annotations "$tmp/far_annotations.yaml"
 expect_error "unwritable output" "" "/proc/sws_map" map build "$tmp/trike.swslog" --out /proc/sws_map
 expect_error "eval of a missing map" "" "no_such_map" map eval "$tmp/no_such_map" --truth "$tmp/world"
+# The self-check: the good build is trusted; with one anchor clicked 2.5 m off its tree the map
+# is still written, but map.json says it is not to be trusted, the warning names the anchor, and
+# the exit status is 3.
+grep -q '"trusted": true' "$tmp/map/map.json" || fail "the good build is not trusted: $(grep -A12 '"quality"' "$tmp/map/map.json")"
+anchor=$(grep -m1 'v2_distance_m' -B5 "$tmp/map/map.json" | sed -n 's/.*"name": "\(.*\)",/\1/p')
+awk -v name="$anchor" '
+  index($0, "name: \"" name "\"") { moving = 1 }
+  moving && /latitude_deg:/ { printf "    latitude_deg: %.9f\n", $2 + 2.5 / 111000.0; moving = 0; next }
+  { print }' "$tmp/world/anchors.yaml" >"$tmp/misclicked.yaml"
+cmp -s "$tmp/world/anchors.yaml" "$tmp/misclicked.yaml" && fail "no anchor moved ('$anchor')"
+"$sws" map build "$tmp/trike.swslog" --out "$tmp/misclicked" --anchors "$tmp/misclicked.yaml" >"$tmp/mis.txt" 2>"$tmp/mis.err"
+rc=$?
+[ "$rc" -eq 3 ] || fail "a map with a misclicked anchor: exit status $rc, expected 3"
+grep -q "warning: anchor '$anchor' is" "$tmp/mis.err" || fail "the warning does not name anchor '$anchor': $(cat "$tmp/mis.err")"
+grep -q '"trusted": false' "$tmp/misclicked/map.json" || fail "map.json does not say the map is untrusted"
+test -s "$tmp/misclicked/landmarks.geojson" || fail "an untrusted map is not written"
+
 # A world, its anchors and its map belong together: another world seed's are an error.
 "$sws" world generate worlds/tiny.yaml --world-seed 2 --out "$tmp/world2" >/dev/null || fail "generate world seed 2"
 expect_error "anchors of another world seed" "$tmp/m8" "anchors.yaml is of world tiny (world seed 2), but .*trike.swslog is of world tiny (world seed 1)" \
