@@ -126,7 +126,7 @@ PreparedWorld PrepareWorld(const LoadedScenario& scenario, uint64_t world_seed, 
     out.Add(dir + "map/route.geojson", mapping::RouteGeoJson(frame, built.route).dump(1) + "\n");
     const mapping::LandmarkScore score = mapping::ScoreLandmarks(built.v2, TruthOf(world));
     p.map_json = {{"source", "pipeline"}, {"trike_seed", s.map.trike_seed}, {"landmarks", p.map.size()},
-                  {"score_v2", mapping::ToJson(score)}};
+                  {"score_v2", mapping::ToJson(score)}, {"quality", built.quality.ToJson()}};
   }
   if (s.localization.false_landmark_fraction > 0) {
     const size_t before = p.map.size();
@@ -223,18 +223,20 @@ std::string WorldsName(const LoadedScenario& scenario) {
 
 // The maps: a row per world with its score (the pipeline's) or its counts.
 std::string MapTable(const std::vector<ScenarioWorldResult>& worlds) {
-  std::string t = "\n| world seed | map | landmarks | recall | precision | false positives | mean error | max error |\n";
-  t += "|---|---|---|---|---|---|---|---|\n";
+  std::string t = "\n| world seed | map | landmarks | recall | precision | false positives | mean error | max error | self-check |\n";
+  t += "|---|---|---|---|---|---|---|---|---|\n";
   for (const ScenarioWorldResult& w : worlds) {
     const int false_landmarks = w.map.value("false_landmarks", 0);
     t += fmt::format("| {} | {} | {}{} |", w.world_seed, w.map["source"].get<std::string>(), w.map["landmarks"].get<int>(),
                      false_landmarks > 0 ? fmt::format(" + {} false", false_landmarks) : "");
     if (w.map.contains("score_v2")) {
       const auto& v = w.map["score_v2"];
-      t += fmt::format(" {:.3f} | {:.3f} | {} | {:.3f} m | {:.3f} m |\n", v["recall"].get<double>(), v["precision"].get<double>(),
-                       v["false_positives"].get<int>(), v["mean_error_m"].get<double>(), v["max_error_m"].get<double>());
+      const auto& q = w.map["quality"];
+      t += fmt::format(" {:.3f} | {:.3f} | {} | {:.3f} m | {:.3f} m | {} |\n", v["recall"].get<double>(), v["precision"].get<double>(),
+                       v["false_positives"].get<int>(), v["mean_error_m"].get<double>(), v["max_error_m"].get<double>(),
+                       !q.value("assessed", false) ? "not assessed" : q.value("trusted", false) ? "trusted" : "NOT TRUSTED");
     } else {
-      t += " | | | | |\n";
+      t += " | | | | | |\n";
     }
   }
   return t;
