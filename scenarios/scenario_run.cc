@@ -73,6 +73,10 @@ void ScoreGpsAlone(const std::filesystem::path& log_file, const MapFrame& frame,
 
 std::string FractionName(double f) { return fmt::format("f{:03d}", static_cast<int>(std::lround(100 * f))); }
 
+// A pole this close to the trike's true path is one its side lidars could map (5 m from the
+// lidar, plus its mount).
+constexpr double kPolesReachM = 5.5;
+
 // What one world of a scenario gives the localization runs: its map and its drives.
 struct PreparedWorld {
   uint64_t world_seed = 0;
@@ -124,7 +128,10 @@ PreparedWorld PrepareWorld(const LoadedScenario& scenario, uint64_t world_seed, 
     out.Add(dir + "map/landmarks_v1.geojson", mapping::LandmarkMapGeoJson(frame, built.v1, "landmark_map_v1", identity).dump(1) + "\n");
     out.Add(dir + "map/landmarks.geojson", mapping::LandmarkMapGeoJson(frame, built.v2, "landmark_map_v2", identity).dump(1) + "\n");
     out.Add(dir + "map/route.geojson", mapping::RouteGeoJson(frame, built.route).dump(1) + "\n");
-    const mapping::LandmarkScore score = mapping::ScoreLandmarks(built.v2, TruthOf(world));
+    // Scored on the poles the lap passed (in range of the side lidars): all of a loop world's,
+    // part of a city's.
+    const mapping::LandmarkScore score =
+        mapping::ScoreLandmarks(built.v2, mapping::PolesAlong(TruthOf(world), mapping::TruePath(log), kPolesReachM));
     p.map_json = {{"source", "pipeline"}, {"trike_seed", s.map.trike_seed}, {"landmarks", p.map.size()},
                   {"score_v2", mapping::ToJson(score)}, {"quality", built.quality.ToJson()}};
   }

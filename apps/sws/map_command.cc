@@ -226,6 +226,8 @@ struct EvalOptions {
   std::string version = "v2";
   double match_radius_m = 0.5;
   double route_tolerance_m = 1.0;
+  std::string along_log;  // score only the poles within reach_m of this log's true path
+  double reach_m = 5.5;
 };
 
 void RunEval(const EvalOptions& o) {
@@ -233,7 +235,13 @@ void RunEval(const EvalOptions& o) {
   if (!std::filesystem::is_directory(dir)) throw InputError(o.map_dir + ": not a folder (give the output of `sws map build`)");
   const std::filesystem::path file = dir / (o.version == "v1" ? "landmarks_v1.geojson" : "landmarks.geojson");
   const mapping::LandmarkMapFile map = mapping::ReadLandmarkMapGeoJson(file);
-  const mapping::GroundTruth truth = mapping::ReadGroundTruth(o.truth_dir);
+  mapping::GroundTruth truth = mapping::ReadGroundTruth(o.truth_dir);
+  if (!o.along_log.empty()) {
+    const io::LogReader log(o.along_log);
+    const std::vector<Eigen::Vector2d> path = mapping::TruePath(log);
+    if (path.empty()) throw InputError(o.along_log + ": --along needs a log with a ground_truth stream (a simulated drive)");
+    truth = mapping::PolesAlong(truth, path, o.reach_m);
+  }
   const std::filesystem::path truth_file = std::filesystem::path(o.truth_dir) / "landmarks.geojson";
   mapping::CheckSameWorld(map.identity, file.string(), mapping::ReadLandmarkMapGeoJson(truth_file).identity, truth_file.string());
   const mapping::LandmarkScore score = mapping::ScoreLandmarks(map.landmarks, truth, o.match_radius_m);
@@ -307,6 +315,11 @@ void AddMapCommand(CLI::App& app) {
                 "The route matches the truth within this distance: geometry and crossing ends (m)")
       ->check(CLI::Range(0.01, 100.0))
       ->default_val(1.0);
+  e->add_option("--along", eval->along_log,
+                "Score only the poles within --reach of this log's true path (a drive through part of a world: city, tiny)");
+  e->add_option("--reach", eval->reach_m, "With --along: how far from the path a pole counts (m; the side lidars' 5 m, plus their mount)")
+      ->check(CLI::Range(0.1, 1000.0))
+      ->default_val(5.5);
   e->callback([eval] { RunEval(*eval); });
 }
 

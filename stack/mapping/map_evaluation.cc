@@ -6,6 +6,7 @@
 #include "stack/common/error.h"
 #include "stack/mapping/map_files.h"
 #include "stack/common/rounding.h"
+#include "stack/msgs/pose.h"
 
 namespace sws::mapping {
 
@@ -40,6 +41,25 @@ GroundTruth ReadGroundTruth(const std::filesystem::path& world_dir) {
   t.poles = ReadPoints(world_dir / "landmarks.geojson");
   if (std::filesystem::exists(world_dir / "distractors.geojson")) t.distractors = ReadPoints(world_dir / "distractors.geojson");
   return t;
+}
+
+GroundTruth PolesAlong(const GroundTruth& truth, const std::vector<Eigen::Vector2d>& path, double reach_m) {
+  GroundTruth out;
+  out.distractors = truth.distractors;
+  for (const TruthPoint& p : truth.poles)
+    if (std::any_of(path.begin(), path.end(), [&](const Eigen::Vector2d& x) { return (x - p.position_m).norm() <= reach_m; }))
+      out.poles.push_back(p);
+  return out;
+}
+
+std::vector<Eigen::Vector2d> TruePath(const io::LogReader& log) {
+  std::vector<Eigen::Vector2d> path;
+  if (!log.FindStream("ground_truth")) return path;
+  for (const msgs::PoseStamped& p : log.Read<msgs::PoseStamped>("ground_truth")) {
+    const Eigen::Vector2d xy = p.parent_from_child.translation().head<2>();
+    if (path.empty() || (xy - path.back()).norm() >= 0.5) path.push_back(xy);
+  }
+  return path;
 }
 
 LandmarkScore ScoreLandmarks(const LandmarkMap& map, const GroundTruth& truth, double match_radius_m) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "stack/io/geojson.h"
+#include "stack/io/swslog_reader.h"
 #include "stack/mapping/landmark.h"
 
 namespace sws::mapping {
@@ -35,6 +36,13 @@ struct LandmarkScore {
   io::Json false_positives_by_cause = io::Json::object();  // distractor type or "other"
   std::vector<int> missed_ids;
 };
+
+// The truth with only the poles within reach_m of the path (points along a drive, m): what a
+// drive that covers part of a world could map. The distractors are kept.
+GroundTruth PolesAlong(const GroundTruth& truth, const std::vector<Eigen::Vector2d>& path, double reach_m);
+
+// The drive's true path, a point every 0.5 m, from a log's ground_truth stream; empty without one.
+std::vector<Eigen::Vector2d> TruePath(const io::LogReader& log);
 
 LandmarkScore ScoreLandmarks(const LandmarkMap& map, const GroundTruth& truth, double match_radius_m = 0.5);
 

@@ -31,6 +31,13 @@ done
 # The drive covers part of the loop (destinations 1 to 2): its route cannot match the whole truth.
 tail -n 1 "$tmp/eval.txt" | grep -q '"route_matches_truth":false' || fail "a partial drive's route matches the truth"
 "$sws" map eval "$tmp/map" --truth "$tmp/world" --map v1 | tail -n 1 | grep -q '"map":"v1"' || fail "eval --map v1"
+# --along: only the poles the drive passed count, fewer than the world's, and most of them are mapped.
+count() { tail -n 1 "$1" | sed -n 's/.*"truth_count":\([0-9]*\).*/\1/p'; }
+"$sws" map eval "$tmp/map" --truth "$tmp/world" --along "$tmp/trike.swslog" >"$tmp/along.txt" 2>&1 || fail "eval --along: $(cat "$tmp/along.txt")"
+all=$(count "$tmp/eval.txt") along=$(count "$tmp/along.txt")
+[ -n "$along" ] && [ "$along" -gt 0 ] && [ "$along" -lt "$all" ] || fail "eval --along counts $along of $all poles"
+awk -v r="$(tail -n 1 "$tmp/along.txt" | sed -n 's/.*"recall":\([0-9.]*\).*/\1/p')" 'BEGIN { exit !(r >= 0.8) }' ||
+  fail "eval --along: recall below 0.8 of the poles the drive passed: $(sed -n 2p "$tmp/along.txt")"
 
 : >"$tmp/empty.swslog"
 expect_error "empty log" "$tmp/m1" "empty.swslog" map build "$tmp/empty.swslog" --out "$tmp/m1"
