@@ -27,6 +27,8 @@
 #include "stack/common/error.h"
 #include "stack/common/rigid_transform.h"
 #include "stack/io/import/acfr_victoria_park.h"
+#include "stack/io/output_files.h"
+#include "stack/io/tum_trajectory.h"
 #include "stack/localization/bicycle_model.h"
 #include "bench/trajectory_scoring.h"
 #include "stack/mapping/ekf_slam.h"
@@ -160,15 +162,9 @@ Score ScoreTrajectory(const std::vector<Stamped>& track, const std::vector<sws::
 }
 
 void WriteTum(const std::filesystem::path& file, const std::vector<Stamped>& track, const Rigid2d& gps_from_map) {
-  std::ofstream out(file);
-  out << "# t_s x_m y_m z_m qx qy qz qw (GPS frame)\n";
-  char line[256];
-  for (const Stamped& s : track) {
-    const Rigid2d p = gps_from_map * s.pose;
-    std::snprintf(line, sizeof line, "%.6f %.4f %.4f 0 0 0 %.9f %.9f\n", s.t.seconds(), p.translation().x(),
-                  p.translation().y(), std::sin(p.rotation() / 2), std::cos(p.rotation() / 2));
-    out << line;
-  }
+  std::vector<sws::io::StampedPose> poses;
+  for (const Stamped& s : track) poses.push_back(sws::io::Planar(s.t, gps_from_map * s.pose));
+  sws::io::WriteFileAtomically(file, sws::io::TumTrajectory(poses, "GPS frame"));
 }
 
 }  // namespace

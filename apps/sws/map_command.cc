@@ -13,6 +13,7 @@
 #include "stack/common/config.h"
 #include "stack/common/error.h"
 #include "stack/io/output_files.h"
+#include "stack/io/tum_trajectory.h"
 #include "stack/mapping/anchors_file.h"
 #include "stack/mapping/annotations_file.h"
 #include "stack/mapping/map_builder.h"
@@ -51,17 +52,18 @@ io::Json TaggedAnchorsJson(const mapping::MapBuildResult& r) {
   return out;
 }
 
-// The pose track in the TUM format (t x y z qx qy qz qw per line), every 10th sample.
+// The pose track, every 10th sample, and the refined trajectory at most 4 times a second, as TUM
+// trajectories.
 std::string TumTrajectory(const mapping::PoseTrack& track) {
-  std::string out = "# timestamp_s x_m y_m z_m qx qy qz qw (map_from_base, sws map build)\n";
-  for (size_t i = 0; i < track.size(); i += 10) {
-    const mapping::PoseSample& p = track.samples()[i];
-    const Rigid3d pose = p.MapFromBase();
-    const Eigen::Quaterniond& q = pose.rotation();
-    out += fmt::format("{:.6f} {:.4f} {:.4f} {:.4f} {:.6f} {:.6f} {:.6f} {:.6f}\n", p.stamp.seconds(), pose.translation().x(),
-                       pose.translation().y(), pose.translation().z(), q.x(), q.y(), q.z(), q.w());
-  }
-  return out;
+  std::vector<io::StampedPose> poses;
+  for (size_t i = 0; i < track.size(); i += 10) poses.push_back({track.samples()[i].stamp, track.samples()[i].MapFromBase()});
+  return io::TumTrajectory(poses, "map_from_base, sws map build");
+}
+std::string TumTrajectory(const std::vector<mapping::RefinedPose>& trajectory, const std::string& refinement) {
+  std::vector<io::StampedPose> poses;
+  for (const mapping::RefinedPose& p : trajectory)
+    if (poses.empty() || (p.stamp - poses.back().stamp).seconds() >= 0.249) poses.push_back(io::Planar(p.stamp, p.map_from_base));
+  return io::TumTrajectory(poses, "refined map_from_base, planar, " + refinement + ", <= 4 Hz");
 }
 
 void RunBuild(const BuildOptions& o) {
@@ -157,18 +159,7 @@ void RunBuild(const BuildOptions& o) {
   out.Add("route.geojson", mapping::RouteGeoJson(frame, r.route).dump(1) + "\n");
   out.Add("map.json", summary.dump(2) + "\n");
   out.Add("trajectory.tum", TumTrajectory(r.poses.track));
-  {
-    std::string refined = "# timestamp_s x_m y_m z_m qx qy qz qw (refined map_from_base, planar, " + r.refinement + ", <= 4 Hz)\n";
-    std::optional<Time> last;
-    for (const mapping::RefinedPose& p : r.refined.trajectory) {
-      if (last && (p.stamp - *last).seconds() < 0.249) continue;
-      last = p.stamp;
-      const double h = p.map_from_base.rotation() / 2;
-      refined += fmt::format("{:.6f} {:.4f} {:.4f} 0 0 0 {:.6f} {:.6f}\n", p.stamp.seconds(), p.map_from_base.translation().x(),
-                             p.map_from_base.translation().y(), std::sin(h), std::cos(h));
-    }
-    out.Add("trajectory_refined.tum", refined);
-  }
+  out.Add("trajectory_refined.tum", TumTrajectory(r.refined.trajectory, r.refinement));
   if (o.trace) {
     io::Json features = io::Json::array();
     for (const mapping::ClusterTrace& c : trace)

@@ -8,6 +8,7 @@
 
 #include "stack/common/angle.h"
 #include "stack/common/error.h"
+#include "stack/common/segment_distance.h"
 #include "worlds/route_network.h"
 
 namespace sws::sim {
@@ -38,13 +39,6 @@ double FootprintDistance(const Rigid2d& map_from_base, const DrivenRobot& r, con
   const double dx = std::max({-r.rear_m - l.x(), l.x() - r.front_m, 0.0});
   const double dy = std::max(std::abs(l.y()) - r.half_width_m, 0.0);
   return std::hypot(dx, dy);
-}
-
-// Distance from p to the segment ab.
-double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
 }
 
 // Distance between the footprint and the segment ab (0 when it crosses the footprint).

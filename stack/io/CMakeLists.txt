@@ -1,6 +1,6 @@
 sws_library(stack_io
-  SOURCES geojson.cc route_geojson.cc output_files.cc
-  DEPS stack_common)
+  SOURCES geojson.cc route_geojson.cc output_files.cc tum_trajectory.cc
+  DEPS stack_common fmt::fmt)
 sws_test(stack_io_test
   SOURCES geojson_test.cc output_files_test.cc
   DEPS stack_io)

@@ -1,7 +1,8 @@
 #include "stack/io/route_geojson.h"
-#include "stack/common/rounding.h"
 
 #include <cmath>
+
+#include "stack/common/rounding.h"
 
 namespace sws::io {
 

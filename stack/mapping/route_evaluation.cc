@@ -1,5 +1,4 @@
 #include "stack/mapping/route_evaluation.h"
-#include "stack/common/rounding.h"
 
 #include <fmt/format.h>
 
@@ -8,6 +7,9 @@
 #include <limits>
 #include <set>
 #include <tuple>
+
+#include "stack/common/rounding.h"
+#include "stack/common/segment_distance.h"
 
 namespace sws::mapping {
 
@@ -21,12 +23,7 @@ struct Segment {
   Eigen::Vector2d a, b;
 };
 
-double SegmentDistance(const Eigen::Vector2d& p, const Segment& s) {
-  const Eigen::Vector2d d = s.b - s.a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - s.a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (s.a + t * d - p).norm();
-}
+double SegmentDistance(const Eigen::Vector2d& p, const Segment& s) { return sws::SegmentDistance(p, s.a, s.b); }
 
 // Each stretch once (the edges from the lower node id; a lone one-way edge too).
 std::vector<Segment> Stretches(const RouteNetwork& r) {
@@ -86,7 +83,6 @@ std::pair<bool, double> StopWait(const RouteNetwork& r) {
   for (double w : waits) ok = ok && std::abs(w - wait) <= kWeightToleranceS;
   return {ok && wait >= -kWeightToleranceS, wait};
 }
-
 
 }  // namespace
 

@@ -10,6 +10,7 @@
 
 #include "stack/common/angle.h"
 #include "stack/common/error.h"
+#include "stack/common/segment_distance.h"
 
 namespace sws::mapping {
 
@@ -52,13 +53,6 @@ Profile Resample(const PoseTrack& track, double spacing) {
   if (total - out.back().s > spacing / 2) out.push_back(kept.back());
   else if (out.size() > 1) out.back() = kept.back();
   return out;
-}
-
-double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d d = b - a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * d - p).norm();
 }
 
 double PolylineDistance(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& line) {
