@@ -9,10 +9,14 @@
 #include <optional>
 
 #include "stack/common/angle.h"
+#include "stack/common/config.h"
 #include "stack/common/error.h"
+#include "stack/common/planar_track.h"
 #include "stack/common/random.h"
 #include "stack/common/statistics.h"
 #include "stack/io/swslog_reader.h"
+#include "stack/io/tum_trajectory.h"
+#include "stack/localization/ekf_localization.h"
 #include "stack/mapping/map_files.h"
 #include "stack/msgs/pose.h"
 #include "worlds/world_generator.h"
@@ -23,28 +27,6 @@ namespace sws::scenarios {
 namespace {
 
 using nlohmann::ordered_json;
-
-// A 2D pose track, interpolated (clamped at its ends).
-class Track {
- public:
-  void Add(Time t, const Rigid2d& p) { samples_.push_back({t, p}); }
-  bool empty() const { return samples_.empty(); }
-  Rigid2d At(Time t) const {
-    const auto it = std::lower_bound(samples_.begin(), samples_.end(), t,
-                                     [](const std::pair<Time, Rigid2d>& s, Time x) { return s.first < x; });
-    if (it == samples_.begin()) return samples_.front().second;
-    if (it == samples_.end()) return samples_.back().second;
-    const auto& [tb, b] = *it;
-    const auto& [ta, a] = *(it - 1);
-    const double f = (t - ta).seconds() / std::max(1e-12, (tb - ta).seconds());
-    return Rigid2d(a.translation() + f * (b.translation() - a.translation()),
-                   a.rotation() + f * WrapAngle(b.rotation() - a.rotation()));
-  }
-  Time back_time() const { return samples_.back().first; }
-
- private:
-  std::vector<std::pair<Time, Rigid2d>> samples_;
-};
 
 Rigid3d Lift(const Rigid2d& p) { return Rigid3d::FromRollPitchYaw({p.translation().x(), p.translation().y(), 0.0}, 0, 0, p.rotation()); }
 
@@ -85,28 +67,6 @@ localization::WheelGyroOdometryConfig OdometryConfig(const io::LogReader& log) {
   return c;
 }
 
-// The landmarks a range-bearing log carries in its metadata (`sws import range-bearing`), exact;
-// a radius of -1 (not given) becomes signature 0.
-mapping::LandmarkMapFile LogLandmarks(const io::LogReader& log) {
-  mapping::LandmarkMapFile map;
-  map.origin = LogOrigin(log);
-  try {
-    for (const auto& j : nlohmann::json::parse(log.Metadata("landmarks").value_or("[]"))) {
-      mapping::Landmark l;
-      l.id = j.at("id").get<int>();
-      l.position_m = {j.at("x_m").get<double>(), j.at("y_m").get<double>()};
-      l.covariance_m2.setZero();
-      l.signature_m = std::max(0.0, j.value("radius_m", -1.0));
-      l.signature_sigma_m = 0.0;
-      map.landmarks.push_back(l);
-    }
-  } catch (const std::exception& e) {
-    throw InputError(fmt::format("{}: metadata 'landmarks' is not a list of {{id, x_m, y_m, radius_m}}: {}", log.path().string(), e.what()));
-  }
-  if (map.landmarks.empty()) throw InputError(log.path().string() + ": metadata has no landmarks; give --map");
-  return map;
-}
-
 using UpdateFn = std::function<void(const std::vector<localization::PoleMeasurement>&, const Rigid2d&, Time)>;
 
 // The chair's sensors (sections 5.1-5.3): gyrodometry from the encoders and the IMU, the nodding
@@ -118,7 +78,7 @@ void RunChairLog(const io::LogReader& log, const LocalizeOptions& o, SensorFault
   localization::WheelGyroOdometryConfig odometry_config = OdometryConfig(log);
   odometry_config.moving_bias_time_constant_s = o.config.gyro_bias_time_constant_s;
   localization::WheelGyroOdometry odometry(odometry_config);
-  Track odom;
+  PlanarTrack odom;
   const Rigid3d base_from_lidar = LidarMount(log, "lidar_nodding");
   perception::SweepAggregator aggregator(base_from_lidar, [&](Time t) { return Lift(odom.At(t)); });
   const Eigen::Vector2d lidar_xy = base_from_lidar.translation().head<2>();
@@ -162,6 +122,63 @@ void RunChairLog(const io::LogReader& log, const LocalizeOptions& o, SensorFault
   }
 }
 
+// What estimates the pose on a range-bearing log: the particle filter or the EKF baseline.
+struct RangeBearingEstimator {
+  std::function<void(const Rigid2d&, const Eigen::Matrix3d&)> initialize;
+  std::function<void(double v_mps, double w_radps, double dt_s)> predict;
+  std::function<void(const std::vector<localization::PoleMeasurement>&, const std::vector<int>& ids, Time)> update;
+};
+
+// Whether sightings find their landmarks by the ids the sensor read: asked for, or (auto) when the
+// log has any id.
+bool UseIds(const io::LogReader& log, const LocalizeConfig& config) {
+  if (config.association != "auto") return config.association == "ids";
+  for (const msgs::PoleDetections& scan : log.Read<msgs::PoleDetections>("poles"))
+    for (const msgs::PoleDetection& d : scan.detections)
+      if (d.landmark_id >= 0) return true;
+  return false;
+}
+
+// A range-bearing log (`sws import range-bearing`): the odometry's (v, w), corrected by the
+// description's scale and bias, holds until the next sample; each time with sightings is one
+// update, from the sensor at its mount.
+void RunRangeBearingLog(const io::LogReader& log, const localization::OdometryErrorModel& odometry,
+                        const RangeBearingEstimator& estimator, const std::function<Rigid2d(Time)>& start_pose,
+                        const Eigen::Matrix3d& start_covariance, LocalizeResult* r,
+                        const std::function<void(double, double)>& progress) {
+  const Time start = log.start_time(), end = log.end_time();
+  io::LogCursor cursor = log.Merge({"odometry", "poles"});
+  std::optional<msgs::VelocityCommand> control;
+  Time at;
+  bool started = false;
+  int64_t count = 0;
+  std::vector<localization::PoleMeasurement> z;
+  std::vector<int> ids;
+  while (std::optional<io::LogRecord> rec = cursor.Next()) {
+    const Time t = io::StampOf(rec->message);
+    if (!started) {
+      estimator.initialize(start_pose(t), start_covariance);
+      started = true;
+      at = t;
+    }
+    if (control && t > at)
+      estimator.predict(odometry.Speed(control->linear_mps), odometry.TurnRate(control->angular_radps), (t - at).seconds());
+    at = std::max(at, t);
+    if (const auto* c = std::get_if<msgs::VelocityCommand>(&rec->message)) control = *c;
+    if (const auto* poles = std::get_if<msgs::PoleDetections>(&rec->message)) {
+      ++r->sweeps;
+      z.clear();
+      ids.clear();
+      for (const msgs::PoleDetection& d : poles->detections) {
+        z.push_back({d.range_m, d.bearing_rad, d.radius_m >= 0 ? d.radius_m : 0.0});
+        ids.push_back(d.landmark_id);
+      }
+      estimator.update(z, ids, t);
+    }
+    if (progress && ++count % 500 == 0) progress((t - start).seconds(), (end - start).seconds());
+  }
+}
+
 // The true poles of the log's world, regenerated from the spec and seed a simulated log records;
 // empty for a log without them (a real recording).
 std::vector<Eigen::Vector2d> TruePoles(const io::LogReader& log) {
@@ -183,17 +200,57 @@ void AddSeeds(const io::LogReader& log, const mapping::MapIdentity& world, order
   (*metrics)["drive_seed"] = drive_seed ? ordered_json(std::stoull(*drive_seed)) : ordered_json(nullptr);
 }
 
+// The particle filter's size: a range-bearing run's or a chair run's (0 for the EKF).
+int Particles(const LocalizeResult& r, const LocalizeConfig& config) {
+  if (r.association.empty()) return config.filter.particles;
+  return config.estimator == "ekf" ? 0 : config.range_bearing_filter.particles;
+}
+
+// A range-bearing run's estimator, association and the description it ran with.
+void AddRangeBearing(const LocalizeResult& r, const LocalizeConfig& config, ordered_json* metrics) {
+  if (r.association.empty()) return;
+  (*metrics)["estimator"] = config.estimator;
+  (*metrics)["association"] = r.association;
+  (*metrics)["range_bearing_robot"] = r.robot;
+}
+
 }  // namespace
 
-// TUM trajectory format (timestamp x y z qx qy qz qw), readable by evo.
-std::string TrajectoryTum(const std::vector<LocalizedPose>& trajectory) {
-  std::string out = "# timestamp_s x_m y_m z_m qx qy qz qw (map_from_base, sws localize)\n";
-  for (const LocalizedPose& p : trajectory) {
-    const double h = p.map_from_base.rotation() / 2;
-    out += fmt::format("{:.6f} {:.4f} {:.4f} 0 0 0 {:.6f} {:.6f}\n", p.stamp.seconds(), p.map_from_base.translation().x(),
-                       p.map_from_base.translation().y(), std::sin(h), std::cos(h));
+// The landmarks a range-bearing log carries in its metadata (`sws import range-bearing`), exact;
+// a radius of -1 (not given) becomes signature 0.
+mapping::LandmarkMapFile LogLandmarks(const io::LogReader& log) {
+  mapping::LandmarkMapFile map;
+  map.origin = LogOrigin(log);
+  try {
+    for (const auto& j : nlohmann::json::parse(log.Metadata("landmarks").value_or("[]"))) {
+      mapping::Landmark l;
+      l.id = j.at("id").get<int>();
+      l.position_m = {j.at("x_m").get<double>(), j.at("y_m").get<double>()};
+      l.covariance_m2.setZero();
+      l.signature_m = std::max(0.0, j.value("radius_m", -1.0));
+      l.signature_sigma_m = 0.0;
+      map.landmarks.push_back(l);
+    }
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("{}: metadata 'landmarks' is not a list of {{id, x_m, y_m, radius_m}}: {}", log.path().string(), e.what()));
   }
-  return out;
+  if (map.landmarks.empty()) throw InputError(log.path().string() + ": metadata has no landmarks; give --map");
+  return map;
+}
+
+// The description a range-bearing log carries (`sws import range-bearing --sensor`), or the
+// defaults.
+localization::RangeBearingRobot LogRobot(const io::LogReader& log) {
+  localization::RangeBearingRobot robot;
+  if (const std::optional<std::string> text = log.Metadata("range_bearing_robot"))
+    ConfigReader::Parse(*text, log.path().string() + ": metadata range_bearing_robot").ReadInto(robot);
+  return robot;
+}
+
+std::string TrajectoryTum(const std::vector<LocalizedPose>& trajectory) {
+  std::vector<io::StampedPose> poses;
+  for (const LocalizedPose& p : trajectory) poses.push_back(io::Planar(p.stamp, p.map_from_base));
+  return io::TumTrajectory(poses, "map_from_base, sws localize");
 }
 
 // One row per filter update: the pose, its spread and the localization health
@@ -270,7 +327,7 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
   const localization::LandmarkGrid grid(landmarks);
 
   // Ground truth: the start, and the score.
-  Track truth;
+  PlanarTrack truth;
   if (log.FindStream("ground_truth"))
     for (const msgs::PoseStamped& p : log.Read<msgs::PoseStamped>("ground_truth"))
       truth.Add(p.stamp, Rigid2d(p.parent_from_child.translation().head<2>(), p.parent_from_child.Yaw()));
@@ -279,46 +336,54 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
                                                            o.config.initial_sigma_m * o.config.initial_sigma_m,
                                                            o.config.initial_sigma_rad * o.config.initial_sigma_rad)
                                                .asDiagonal();
-  localization::PoleParticleFilter filter(grid, o.config.filter, RandomStream(o.seed, "particle_filter"));
   LocalizeResult r;
   r.map_landmarks = static_cast<int>(map.landmarks.size());
   r.used_landmarks = static_cast<int>(landmarks.size());
   std::vector<double> update_ms;
-  const auto update = [&](const std::vector<localization::PoleMeasurement>& z, const Rigid2d& base_from_sensor, Time now) {
-    const auto t0 = std::chrono::steady_clock::now();
-    filter.Update(z, base_from_sensor);
-    update_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    r.trajectory.push_back({now, filter.MeanPose(), filter.PoseCovariance(), filter.health()});
-  };
-  const Time start = log.start_time(), end = log.end_time();
 
   if (range_bearing) {
-    // Odometry (v, w) holds until the next sample; observations are in the robot frame.
-    io::LogCursor cursor = log.Merge({"odometry", "poles"});
-    std::optional<msgs::VelocityCommand> control;
-    Time at;
-    bool started = false;
-    int64_t count = 0;
-    while (std::optional<io::LogRecord> rec = cursor.Next()) {
-      const Time t = io::StampOf(rec->message);
-      if (!started) {
-        filter.Initialize(start_pose(t), start_covariance);
-        started = true;
-        at = t;
-      }
-      if (control && t > at) filter.Predict(control->linear_mps, control->angular_radps, (t - at).seconds());
-      at = std::max(at, t);
-      if (const auto* c = std::get_if<msgs::VelocityCommand>(&rec->message)) control = *c;
-      if (const auto* poles = std::get_if<msgs::PoleDetections>(&rec->message)) {
-        ++r.sweeps;
-        std::vector<localization::PoleMeasurement> z;
-        for (const msgs::PoleDetection& d : poles->detections)
-          z.push_back({d.range_m, d.bearing_rad, d.radius_m >= 0 ? d.radius_m : 0.0});
-        update(z, Rigid2d(), t);
-      }
-      if (progress && ++count % 500 == 0) progress((t - start).seconds(), (end - start).seconds());
+    const localization::RangeBearingRobot robot = o.robot ? *o.robot : LogRobot(log);
+    const bool by_ids = UseIds(log, o.config);
+    r.robot = JsonArchive::ToJson(robot);
+    r.association = by_ids ? "ids" : "geometry";
+    const Rigid2d base_from_sensor = robot.sensor.BaseFromSensor();
+    RangeBearingEstimator estimator;
+    std::optional<localization::PoleParticleFilter> pf;
+    std::optional<localization::EkfLocalization> ekf;
+    if (o.config.estimator == "ekf") {
+      if (!by_ids) throw InputError(file + ": the EKF baseline needs the ids the sensor read, and the log has none");
+      ekf.emplace(landmarks, robot.odometry.noise, robot.sensor.range_sigma_m, robot.sensor.bearing_sigma_rad);
+      estimator.initialize = [&](const Rigid2d& p, const Eigen::Matrix3d& c) { ekf->Initialize(p, c); };
+      estimator.predict = [&](double v, double w, double dt) { ekf->Predict(v, w, dt); };
+      estimator.update = [&](const std::vector<localization::PoleMeasurement>& z, const std::vector<int>& ids, Time now) {
+        const auto t0 = std::chrono::steady_clock::now();
+        localization::LocalizationHealth h;
+        h.observations = static_cast<int>(z.size());
+        h.associated = ekf->Update(z, base_from_sensor, ids);
+        update_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        r.trajectory.push_back({now, ekf->pose(), ekf->covariance(), h});
+      };
+    } else {
+      pf.emplace(grid, localization::FilterConfigFor(robot, o.config.range_bearing_filter), RandomStream(o.seed, "particle_filter"));
+      estimator.initialize = [&](const Rigid2d& p, const Eigen::Matrix3d& c) { pf->Initialize(p, c); };
+      estimator.predict = [&](double v, double w, double dt) { pf->Predict(v, w, dt); };
+      estimator.update = [&](const std::vector<localization::PoleMeasurement>& z, const std::vector<int>& ids, Time now) {
+        const auto t0 = std::chrono::steady_clock::now();
+        pf->Update(z, base_from_sensor, by_ids ? ids : std::vector<int>{});
+        update_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        r.trajectory.push_back({now, pf->MeanPose(), pf->PoseCovariance(), pf->health()});
+      };
     }
+    RunRangeBearingLog(log, robot.odometry, estimator, [&](Time t) { return start_pose(t); }, start_covariance, &r, progress);
   } else {
+    if (o.robot) throw InputError(file + ": a sensor description is for a range-bearing log; this is a chair log");
+    localization::PoleParticleFilter filter(grid, o.config.filter, RandomStream(o.seed, "particle_filter"));
+    const auto update = [&](const std::vector<localization::PoleMeasurement>& z, const Rigid2d& base_from_sensor, Time now) {
+      const auto t0 = std::chrono::steady_clock::now();
+      filter.Update(z, base_from_sensor);
+      update_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      r.trajectory.push_back({now, filter.MeanPose(), filter.PoseCovariance(), filter.health()});
+    };
     RunChairLog(log, o, faults, filter, start_pose, start_covariance, update, &r, progress);
   }
   if (r.trajectory.empty()) throw InputError(file + ": no observation could be localized (no servo readings or scans?)");
@@ -330,8 +395,9 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
     r.metrics = {{"update_ms_mean", update_ms_mean}, {"update_ms_p99", Quantile(update_ms, 0.99)},
                  {"updates", update_ms.size()},      {"map_landmarks", r.map_landmarks},
                  {"used_landmarks", r.used_landmarks}, {"landmark_fraction", o.landmark_fraction},
-                 {"particles", o.config.filter.particles}, {"seed", o.seed}, {"ground_truth", false}};
+                 {"particles", Particles(r, o.config)}, {"seed", o.seed}, {"ground_truth", false}};
     AddSeeds(log, log_world, &r.metrics);
+    AddRangeBearing(r, o.config, &r.metrics);
     return r;
   }
 
@@ -442,9 +508,10 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
                {"map_landmarks", r.map_landmarks},
                {"used_landmarks", r.used_landmarks},
                {"landmark_fraction", o.landmark_fraction},
-               {"particles", o.config.filter.particles},
+               {"particles", Particles(r, o.config)},
                {"seed", o.seed}};
   AddSeeds(log, log_world, &r.metrics);
+  AddRangeBearing(r, o.config, &r.metrics);
   return r;
 }
 

@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "scenarios/sensor_faults.h"
+#include "stack/io/swslog_reader.h"
 #include "stack/localization/pole_particle_filter.h"
+#include "stack/localization/range_bearing_robot.h"
 #include "stack/mapping/map_files.h"
 #include "stack/localization/wheel_gyro_odometry.h"
 #include "stack/perception/sweep_aggregation.h"
@@ -21,7 +23,9 @@
 namespace sws::scenarios {
 
 struct LocalizeConfig {
-  localization::PoleParticleFilterConfig filter;
+  localization::PoleParticleFilterConfig filter;  // a chair log's
+  // A range-bearing log's; the log's sensor and odometry description sets its noise and reach.
+  localization::PoleParticleFilterConfig range_bearing_filter = localization::RangeBearingFilterDefaults();
   perception::SweepPoleSegmentationConfig segmentation;
   // The odometry's gyro-bias follow while driving straight (WheelGyroOdometryConfig; the wheel
   // radius and track come from the log).
@@ -36,10 +40,16 @@ struct LocalizeConfig {
   int reference_landmarks = 30;  // for the 1D error (paper section 6.2)
   double reference_match_radius_m = 0.5;  // a true pole's map landmark, for the 1D error
   std::vector<SensorFault> faults;        // injected into a chair log's streams (sensor_faults.h)
+  // A range-bearing log's: how sightings find their landmarks (auto: by the ids the sensor read
+  // when the log has any, by signature and geometry otherwise), and the estimator (the pole
+  // particle filter, or the textbook EKF with known ids, the baseline).
+  std::string association = "auto";
+  std::string estimator = "particle_filter";
 
   template <class A>
   void Visit(A& a) {
     a("filter", filter);
+    a("range_bearing_filter", range_bearing_filter);
     a("segmentation", segmentation);
     a("gyro_bias_time_constant_s", gyro_bias_time_constant_s, {0.0, 1e6});
     a("initial_sigma_m", initial_sigma_m, {0.0, 100.0});
@@ -49,6 +59,8 @@ struct LocalizeConfig {
     a("reference_landmarks", reference_landmarks, {1, 100000});
     a("reference_match_radius_m", reference_match_radius_m, {0.01, 10.0});
     a("faults", faults);
+    a("association", association, OneOf{{"auto", "ids", "geometry"}});
+    a("estimator", estimator, OneOf{{"particle_filter", "ekf"}});
   }
 };
 
@@ -59,6 +71,9 @@ struct LocalizeOptions {
   double landmark_fraction = 1.0;  // keep this share of the map's landmarks (seeded)
   uint64_t seed = 1;
   LocalizeConfig config;
+  // A range-bearing log's sensor and odometry description instead of the one it carries
+  // (`sws import range-bearing --sensor`; the defaults when it carries none).
+  std::optional<localization::RangeBearingRobot> robot;
 };
 
 struct LocalizedPose {
@@ -73,11 +88,20 @@ struct LocalizeResult {
   nlohmann::ordered_json metrics;          // the metrics.json keys (docs/localization.md)
   std::vector<double> one_d_errors_m;      // at each reference landmark, in the order passed
   int map_landmarks = 0, used_landmarks = 0, sweeps = 0;
+  // A range-bearing log's: the sensor and odometry description used, and the association.
+  nlohmann::ordered_json robot;
+  std::string association;
 };
 
 // Throws InputError for a bad log, map or option (a map of another world, a fraction outside
 // [0, 1], a log without the chair's streams).
 LocalizeResult LocalizeRun(const LocalizeOptions& options, const std::function<void(double, double)>& progress = {});
+
+// A range-bearing log's (`sws import range-bearing`): the landmarks it carries, exact (a radius
+// not given becomes signature 0), and its sensor and odometry description (the defaults when it
+// carries none). Throw InputError naming the log for malformed metadata.
+mapping::LandmarkMapFile LogLandmarks(const io::LogReader& log);
+localization::RangeBearingRobot LogRobot(const io::LogReader& log);
 
 // The trajectory in the TUM format (timestamp x y z qx qy qz qw), readable by evo.
 std::string TrajectoryTum(const std::vector<LocalizedPose>& trajectory);

@@ -23,3 +23,5 @@ add_test(NAME cli_scenario_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/scen
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_import_range_bearing COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/range_bearing_test.sh $<TARGET_FILE:sws>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_calibrate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate_test.sh $<TARGET_FILE:sws>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

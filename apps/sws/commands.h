@@ -21,6 +21,7 @@ void AddBenchCommand(CLI::App& app);
 void AddMapCommand(CLI::App& app);
 void AddImportCommand(CLI::App& app);
 void AddLocalizeCommand(CLI::App& app);
+void AddCalibrateCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 
 }  // namespace sws::app

@@ -9,6 +9,7 @@
 #include "stack/io/import/acfr_car_park.h"
 #include "stack/io/import/acfr_victoria_park.h"
 #include "stack/io/import/range_bearing.h"
+#include "stack/localization/range_bearing_robot.h"
 
 namespace sws::app {
 
@@ -48,7 +49,7 @@ void AddImportCommand(CLI::App& app) {
 
   struct RangeBearingOptions {
     io::import::RangeBearingFiles files;
-    std::filesystem::path ground_truth, out;
+    std::filesystem::path ground_truth, out, sensor;
     double wheelbase_m = 0.0;
   };
   auto rb = std::make_shared<RangeBearingOptions>();
@@ -59,10 +60,17 @@ void AddImportCommand(CLI::App& app) {
   range_bearing->add_option("--landmarks", rb->files.landmarks, "id x_m y_m [radius_m]")->required();
   range_bearing->add_option("--groundtruth", rb->ground_truth, "t_s x_m y_m theta_rad");
   CLI::Option* wheelbase = range_bearing->add_option("--wheelbase", rb->wheelbase_m, "Wheelbase (m): the odometry's third column is a steering angle");
+  range_bearing->add_option("--sensor", rb->sensor,
+                            "Sensor and odometry description YAML (docs/range-bearing.md; `sws calibrate` fits one); stored in "
+                            "the log for `sws localize` (the defaults when absent)");
   range_bearing->add_option("--out", rb->out, "Output log (.swslog); written only when complete")->required();
   range_bearing->callback([rb, wheelbase] {
     if (!rb->ground_truth.empty()) rb->files.ground_truth = rb->ground_truth;
     if (wheelbase->count() > 0) rb->files.wheelbase_m = rb->wheelbase_m;
+    localization::RangeBearingRobot robot;
+    if (!rb->sensor.empty()) robot = LoadConfigFile<localization::RangeBearingRobot>(rb->sensor);
+    if (!rb->sensor.empty() && robot.source == "defaults") robot.source = rb->sensor.string();
+    rb->files.robot_json = JsonArchive::ToJson(robot).dump();
     PrintSummary(io::import::ImportRangeBearing(rb->files, rb->out), "range-bearing files");
   });
 }

@@ -18,12 +18,15 @@ namespace {
 
 struct LocalizeCommandOptions {
   scenarios::LocalizeOptions run;
-  std::string config_file;
+  std::string config_file, sensor_file, estimator, association;
   std::string out_dir;
 };
 
 void Run(LocalizeCommandOptions& o) {
   if (!o.config_file.empty()) o.run.config = LoadConfigFile<scenarios::LocalizeConfig>(o.config_file);
+  if (!o.sensor_file.empty()) o.run.robot = LoadConfigFile<localization::RangeBearingRobot>(o.sensor_file);
+  if (!o.estimator.empty()) o.run.config.estimator = o.estimator;
+  if (!o.association.empty()) o.run.config.association = o.association;
   io::OutputDirectory out(o.out_dir);  // nothing appears in DIR unless every file is written
   scenarios::LocalizeResult r;
   {
@@ -41,6 +44,9 @@ void Run(LocalizeCommandOptions& o) {
   const auto& m = r.metrics;
   std::printf("localize %s on %s (%d of %d landmarks) -> %s/\n", o.run.log_file.c_str(),
               o.run.map_dir.empty() ? "its landmarks" : o.run.map_dir.c_str(), r.used_landmarks, r.map_landmarks, o.out_dir.c_str());
+  if (!r.association.empty())
+    std::printf("  %s, association by %s, sensor and odometry: %s\n", o.run.config.estimator == "ekf" ? "EKF (known ids)" : "particle filter",
+                r.association.c_str(), r.robot.value("source", "?").c_str());
   if (m.contains("rmse_m")) {
     std::printf("  %d updates; position error RMSE %.3f m, median %.3f m, max %.3f m; heading RMSE %.4f rad\n", r.sweeps,
                 m["rmse_m"].get<double>(), m["median_error_m"].get<double>(), m["max_error_m"].get<double>(),
@@ -71,6 +77,12 @@ void AddLocalizeCommand(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--seed", o->run.seed, "Seed of the particle filter and the landmark choice")->capture_default_str();
   c->add_option("--config", o->config_file, "Localization parameters YAML (LocalizeConfig; defaults otherwise)");
+  c->add_option("--sensor", o->sensor_file,
+                "Range-bearing log: sensor and odometry description YAML (`sws calibrate`'s output) instead of the log's own");
+  c->add_option("--estimator", o->estimator, "Range-bearing log: particle_filter (default) or ekf (the textbook EKF, known ids)")
+      ->check(CLI::IsMember({"particle_filter", "ekf"}));
+  c->add_option("--association", o->association, "Range-bearing log: auto (ids when the log has them), ids or geometry")
+      ->check(CLI::IsMember({"auto", "ids", "geometry"}));
   c->add_option("--out", o->out_dir, "Output folder: trajectory.tum, health.csv, metrics.json (written only when complete)")->required();
   c->callback([o] { Run(*o); });
 }

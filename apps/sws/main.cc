@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   sws::app::AddMapCommand(app);
   sws::app::AddImportCommand(app);
   sws::app::AddLocalizeCommand(app);
+  sws::app::AddCalibrateCommand(app);
   sws::app::AddRunCommand(app);
   try {
     app.parse(argc, argv);

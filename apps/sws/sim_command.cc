@@ -1,10 +1,12 @@
-// sws sim record
+// sws sim record: a robot's drive through a world; sws sim range-bearing: a synthetic range-bearing
+// dataset (docs/range-bearing.md).
 #include <cstdio>
 #include <memory>
 
 #include "apps/sws/commands.h"
 #include "apps/sws/progress_bar.h"
 #include "scenarios/record_run.h"
+#include "sim/range_bearing/arena_dataset.h"
 
 namespace sws::app {
 
@@ -33,6 +35,27 @@ void AddSimCommand(CLI::App& app) {
                 o->robot.c_str(), static_cast<unsigned long long>(r.world_seed), static_cast<unsigned long long>(o->seed), r.wall_s,
                 o->out.string().c_str());
     std::printf("%s\n", r.ToJson().dump().c_str());
+  });
+
+  auto rb = std::make_shared<sim::ArenaDatasetSpec>();
+  auto rb_out = std::make_shared<std::string>();
+  CLI::App* arena = sim->add_subcommand(
+      "range-bearing", "A synthetic indoor range-bearing dataset (15 landmarks in an 8 x 6 m arena, a robot whose odometry is "
+                       "10-40 % off in turn rate, a 60 degree camera that reads ids, blackouts, other robots): the files of "
+                       "`sws import range-bearing` and truth.yaml");
+  arena->add_option("--seed", rb->seed, "Dataset seed: the landmarks and the robots' odometry errors")->required();
+  arena->add_option("--robot", rb->robot, "Which robot drives (1..5): its drive, its odometry errors")->capture_default_str();
+  arena->add_option("--duration", rb->duration_s, "Duration (s)")->capture_default_str();
+  arena->add_option("--out", *rb_out, "Output folder: odometry.txt, observations.txt, landmarks.txt, groundtruth.txt, truth.yaml")
+      ->required();
+  arena->callback([rb, rb_out] {
+    const sim::ArenaDataset d = sim::GenerateArenaDataset(*rb);
+    sim::WriteArenaDataset(d, *rb_out);
+    std::printf("range-bearing dataset seed %llu robot %d: %.0f s, %zu odometry rows, %zu sightings (%d of other robots; camera "
+                "dark %.0f s), %zu landmarks; turn-rate scale %.3f, speed scale %.3f -> %s/\n",
+                static_cast<unsigned long long>(rb->seed), rb->robot, rb->duration_s, d.odometry.size(), d.sightings.size(),
+                d.other_robot_sightings, d.blackout_s, d.landmarks.size(), d.robot.odometry.w_scale, d.robot.odometry.v_scale,
+                rb_out->c_str());
   });
 }
 

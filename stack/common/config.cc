@@ -22,6 +22,44 @@ ConfigReader ConfigReader::Open(const std::filesystem::path& file) {
   return Parse(text.str(), file.string());
 }
 
+namespace {
+
+void Emit(YAML::Emitter& out, const nlohmann::ordered_json& j) {
+  if (j.is_object()) {
+    out << YAML::BeginMap;
+    for (const auto& [key, value] : j.items()) {
+      out << YAML::Key << key << YAML::Value;
+      Emit(out, value);
+    }
+    out << YAML::EndMap;
+  } else if (j.is_array()) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (const auto& v : j) Emit(out, v);
+    out << YAML::EndSeq;
+  } else if (j.is_boolean()) {
+    out << j.get<bool>();
+  } else if (j.is_number_integer()) {
+    out << j.get<int64_t>();
+  } else if (j.is_number()) {
+    out << fmt::format("{}", j.get<double>());  // shortest form that reads back exactly
+  } else if (j.is_string()) {
+    out << YAML::DoubleQuoted << j.get<std::string>();
+  } else {
+    out << YAML::Null;
+  }
+}
+
+}  // namespace
+
+std::string ToYaml(const nlohmann::ordered_json& value, const std::string& comment) {
+  YAML::Emitter out;
+  Emit(out, value);
+  std::string text;
+  std::istringstream lines(comment);
+  for (std::string line; std::getline(lines, line);) text += "# " + line + "\n";
+  return text + out.c_str() + "\n";
+}
+
 ConfigReader ConfigReader::Parse(std::string_view text, std::string source) {
   auto name = std::make_shared<const std::string>(std::move(source));
   YAML::Node root;

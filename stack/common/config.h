@@ -203,4 +203,8 @@ class JsonArchive {
   nlohmann::ordered_json json_ = nlohmann::ordered_json::object();
 };
 
+// A JSON object (a JsonArchive's) as block YAML, readable back by ConfigReader; `comment`, when
+// given, opens it as # lines.
+std::string ToYaml(const nlohmann::ordered_json& value, const std::string& comment = "");
+
 }  // namespace sws

@@ -28,4 +28,19 @@ inline double RootMeanSquare(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size()));
 }
 
+// The mean; 0 for no samples.
+inline double Mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+
+// The sample standard deviation (n - 1); 0 for fewer than two samples.
+inline double StandardDeviation(const std::vector<double>& v) {
+  const double m = Mean(v);
+  double s = 0.0;
+  for (double x : v) s += (x - m) * (x - m);
+  return v.size() > 1 ? std::sqrt(s / static_cast<double>(v.size() - 1)) : 0.0;
+}
+
 }  // namespace sws

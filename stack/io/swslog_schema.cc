@@ -102,7 +102,8 @@ const std::vector<Column> kPoseStamped = {{"x_m", "REAL"},
                                           {"angular_velocity_y_radps", "REAL"},
                                           {"angular_velocity_z_radps", "REAL"}};
 const std::vector<Column> kSpeedSteering = {{"speed_mps", "REAL"}, {"steering_rad", "REAL"}};
-// detections: 3n float64 (range_m, bearing_rad, radius_m per pole), so values read back exactly.
+// detections: 4n float64 (range_m, bearing_rad, radius_m, landmark_id per pole), so values read
+// back exactly; logs written before landmark ids hold 3n (the ids read back as -1).
 const std::vector<Column> kPoleDetections = {{"detection_count", "INTEGER"}, {"detections", "BLOB"}};
 
 // Little-endian float32 arrays. On a little-endian host the message's own storage is bound.
@@ -168,7 +169,7 @@ std::vector<float> ReadFloats(const Statement& s, int col, int64_t expected, con
   return out;
 }
 
-// Reads a float64 BLOB of exactly `expected` values.
+// Reads a float64 BLOB of exactly `expected` values (any count when expected < 0).
 std::vector<double> ReadDoubles(const Statement& s, int col, int64_t expected, const RowContext& where,
                                 std::string_view column) {
   if (s.IsNull(col)) FailRow(s, where, fmt::format("{} is NULL", column));
@@ -177,7 +178,7 @@ std::vector<double> ReadDoubles(const Statement& s, int col, int64_t expected, c
     FailRow(s, where, fmt::format("{} has {} bytes, not a whole number of float64", column, blob.size()));
   }
   const size_t n = blob.size() / sizeof(double);
-  if (static_cast<int64_t>(n) != expected) {
+  if (expected >= 0 && static_cast<int64_t>(n) != expected) {
     FailRow(s, where, fmt::format("{} holds {} values, expected {}", column, n, expected));
   }
   std::vector<double> out(n);
@@ -351,10 +352,12 @@ size_t Bind(Statement& s, const msgs::SpeedSteering& m, BindScratch&) {
 }
 
 size_t Bind(Statement& s, const msgs::PoleDetections& m, BindScratch& scratch) {
-  static_assert(sizeof(msgs::PoleDetection) == 3 * sizeof(double), "PoleDetection must be three packed doubles");
   s.BindInt(2, static_cast<int64_t>(m.detections.size()));
-  return BindDoubles(s, 3, m.detections.empty() ? nullptr : &m.detections.front().range_m, 3 * m.detections.size(),
-                     scratch);
+  std::vector<double>& v = scratch.double_buffers.emplace_back();
+  v.reserve(4 * m.detections.size());
+  for (const msgs::PoleDetection& d : m.detections)
+    v.insert(v.end(), {d.range_m, d.bearing_rad, d.radius_m, static_cast<double>(d.landmark_id)});
+  return BindDoubles(s, 3, v.data(), v.size(), scratch);
 }
 
 // ---- Decode: column 0 is seq, 1 is t_ns, then ColumnsOf order.
@@ -469,9 +472,15 @@ LogMessage Decode(const Statement& s, MessageType type, const RowContext& where)
       m.stamp = stamp;
       m.frame_id = where.frame_id;
       const int64_t n = Count(s, 2, where, "detection_count");
-      const std::vector<double> v = ReadDoubles(s, 3, 3 * n, where, "detections");
+      const std::vector<double> v = ReadDoubles(s, 3, -1, where, "detections");
+      const size_t stride = n > 0 && v.size() == 3 * static_cast<size_t>(n) ? 3 : 4;
+      if (v.size() != stride * static_cast<size_t>(n))
+        FailRow(s, where, fmt::format("detections holds {} values, expected {} (4 per detection)", v.size(), 4 * n));
       m.detections.resize(static_cast<size_t>(n));
-      for (size_t i = 0; i < m.detections.size(); ++i) m.detections[i] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+      for (size_t i = 0; i < m.detections.size(); ++i) {
+        const double* d = &v[stride * i];
+        m.detections[i] = {d[0], d[1], d[2], stride == 4 ? static_cast<int>(d[3]) : -1};
+      }
       return m;
     }
   }

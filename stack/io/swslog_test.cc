@@ -150,7 +150,8 @@ msgs::PoleDetections Poles(RandomStream& rng, Time t, size_t n) {
   p.stamp = t;
   p.frame_id = "lidar_rear";
   for (size_t i = 0; i < n; ++i) {
-    p.detections.push_back({rng.Uniform(0.5, 40.0), rng.Uniform(-1.57, 1.57), i % 4 == 3 ? -1.0 : rng.Uniform(0.02, 0.7)});
+    p.detections.push_back({rng.Uniform(0.5, 40.0), rng.Uniform(-1.57, 1.57), i % 4 == 3 ? -1.0 : rng.Uniform(0.02, 0.7),
+                            i % 3 == 0 ? -1 : static_cast<int>(i) * 7});
   }
   return p;
 }
@@ -292,6 +293,7 @@ void ExpectSame(const msgs::PoleDetections& a, const msgs::PoleDetections& b) {
     EXPECT_EQ(a.detections[i].range_m, b.detections[i].range_m) << i;
     EXPECT_EQ(a.detections[i].bearing_rad, b.detections[i].bearing_rad) << i;
     EXPECT_EQ(a.detections[i].radius_m, b.detections[i].radius_m) << i;
+    EXPECT_EQ(a.detections[i].landmark_id, b.detections[i].landmark_id) << i;
   }
 }
 void ExpectSame(const LogMessage& a, const LogMessage& b) {
@@ -738,7 +740,21 @@ TEST(SwsLogWriter, PoleDetectionsFrameAndCorruptBlob) {
     sqlite3_close(db);
   }
   ExpectInputError([&] { LogReader(dir / "run.swslog").Read<msgs::PoleDetections>("trees"); },
-                   {"run.swslog", "'trees'", "seq 1", "detections holds 3 values, expected 6"});
+                   {"run.swslog", "'trees'", "seq 1", "detections holds 4 values, expected 8"});
+  // A log written before landmark ids holds three values a detection: its ids read back as -1.
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open((dir / "run.swslog").c_str(), &db), SQLITE_OK);
+    const char* old_row =  // 10.0, 0.5, 0.2 as little-endian float64
+        "UPDATE trees SET detection_count = 1, detections = X'0000000000002440000000000000E03F9A9999999999C93F' WHERE seq = 1";
+    ASSERT_EQ(sqlite3_exec(db, old_row, nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(db);
+  }
+  const auto old = LogReader(dir / "run.swslog").Read<msgs::PoleDetections>("trees");
+  ASSERT_EQ(old[0].detections.size(), 1u);
+  EXPECT_EQ(old[0].detections[0].range_m, 10.0);
+  EXPECT_EQ(old[0].detections[0].radius_m, 0.2);
+  EXPECT_EQ(old[0].detections[0].landmark_id, -1);
 }
 
 }  // namespace sws::io

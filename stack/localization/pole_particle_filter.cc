@@ -1,18 +1,23 @@
 #include "stack/localization/pole_particle_filter.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 
 #include "stack/common/angle.h"
+#include "stack/common/error.h"
 
 namespace sws::localization {
 
 PoleParticleFilter::PoleParticleFilter(const LandmarkGrid& map, const PoleParticleFilterConfig& config, RandomStream random)
     : map_(map), config_(config), random_(std::move(random)), motion_(config.motion) {
+  observations_proposal_ = config.proposal == "observations";
+  SWS_CHECK(!(observations_proposal_ && config.update_landmarks), "the observations proposal does not update landmarks");
   q_ = Eigen::Vector3d(config.range_sigma_m * config.range_sigma_m, config.bearing_sigma_rad * config.bearing_sigma_rad,
                        config.signature_sigma_m * config.signature_sigma_m)
            .asDiagonal();
+  for (size_t i = 0; i < map_.size(); ++i) index_of_id_.emplace(map_[i].id, static_cast<int>(i));
   clutter_log_weight_ = -0.5 * config.association_gate_chi2 - 0.5 * std::log((2.0 * M_PI * q_).determinant());
 }
 
@@ -23,8 +28,11 @@ void PoleParticleFilter::Initialize(const Rigid2d& pose, const Eigen::Matrix3d& 
     const Eigen::Vector3d d = l * Eigen::Vector3d(random_.Normal(), random_.Normal(), random_.Normal());
     p.pose = Rigid2d(pose.translation() + d.head<2>(), pose.rotation() + d(2));
     p.log_weight = -std::log(static_cast<double>(config_.particles));
+    p.heading_at_correction = p.pose.rotation();
     p.overrides.reset();
   }
+  since_correction_ = Rigid2d();
+  motion_covariance_.setZero();
   window_.clear();
   health_ = {};
   miss_streak_ = 0;
@@ -38,6 +46,13 @@ void PoleParticleFilter::Predict(double v_mps, double omega_radps, double dt_s, 
   slipping_ = slipping;
   odometry_ = DriveArc(odometry_, v_mps, omega_radps, dt_s);
   since_fix_m_ += std::abs(v_mps * dt_s);
+  if (observations_proposal_) {
+    // The noise is carried, not sampled: it is drawn at the next correction, with the sightings.
+    motion_covariance_ = motion_.Propagate(since_correction_, v_mps, omega_radps, dt_s, motion_covariance_);
+    since_correction_ = DriveArc(since_correction_, v_mps, omega_radps, dt_s);
+    for (Particle& p : particles_) p.pose = DriveArc(p.pose, v_mps, omega_radps, dt_s);
+    return;
+  }
   for (Particle& p : particles_)
     p.pose = motion_.Sample(p.pose, v_mps * (slipping ? 1.0 - p.slip_ratio : 1.0), omega_radps, dt_s, random_);
 }
@@ -75,10 +90,22 @@ PoleParticleFilter::LandmarkState PoleParticleFilter::StateOf(const Particle& p,
 }
 
 const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasurement>& observations,
-                                                     const Rigid2d& base_from_sensor) {
+                                                     const Rigid2d& base_from_sensor, const std::vector<int>& landmark_ids) {
+  SWS_CHECK(landmark_ids.empty() || landmark_ids.size() == observations.size(), "one landmark id per observation");
   std::vector<const PoleMeasurement*> usable;
-  for (const PoleMeasurement& z : observations)
-    if (z(0) <= config_.max_range_m) usable.push_back(&z);
+  std::vector<int> known;  // per usable observation, the map index its id names (-1: no id)
+  for (size_t i = 0; i < observations.size(); ++i) {
+    const PoleMeasurement& z = observations[i];
+    if (z(0) > config_.max_range_m) continue;
+    int index = -1;
+    if (!landmark_ids.empty() && landmark_ids[i] >= 0) {
+      const auto it = index_of_id_.find(landmark_ids[i]);
+      if (it == index_of_id_.end()) continue;  // not a landmark of the map
+      index = it->second;
+    }
+    usable.push_back(&z);
+    known.push_back(index);
+  }
   health_.observations = static_cast<int>(usable.size());
   if (particles_.empty()) return health_;
   // An update without observations leaves the weights alone but still enters the health window,
@@ -94,17 +121,37 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
     nearby_.clear();
     map_.Query(sensor.translation(), config_.max_range_m + 1.0, &nearby_);
     std::shared_ptr<Overrides> owned;  // this particle's own copy, made at its first landmark update
+    std::vector<const PoleMeasurement*> drawn_z;  // the observations proposal's associated sightings ...
+    std::vector<int> drawn_landmarks;             // ... and their landmarks
     for (size_t i = 0; i < usable.size(); ++i) {
       const PoleMeasurement* z = usable[i];
       PoleLikelihood best_like;
       PredictedPole best_prediction;
-      const int best = Associate(p, sensor, *z, nearby_, &best_like, &best_prediction);
+      int best = known[i];
+      if (best >= 0) {
+        const LandmarkState s = StateOf(p, best);
+        best_prediction = PredictPole(sensor, s.mean);
+        best_like = PoleWeight(*z, best_prediction, s.covariance, q_);
+      } else {
+        best = Associate(p, sensor, *z, nearby_, &best_like, &best_prediction);
+      }
       associations[k][i] = best;
       if (best < 0) {
         p.log_weight += clutter_log_weight_;
         continue;
       }
-      p.log_weight += std::log(std::max(best_like.weight, 1e-300));
+      if (observations_proposal_) {  // weighted below, with the pose it draws
+        ++associated[k];
+        nis[k] += best_like.mahalanobis2 / 3.0;
+        drawn_z.push_back(z);
+        drawn_landmarks.push_back(best);
+        continue;
+      }
+      // Eq. 20; in logs for a known landmark, which may be far from a particle's prediction and
+      // must still rank it.
+      p.log_weight += known[i] >= 0 ? -0.5 * best_like.mahalanobis2 -
+                                          0.5 * std::log((2.0 * M_PI * best_like.innovation_covariance).determinant())
+                                    : std::log(std::max(best_like.weight, 1e-300));
       ++associated[k];
       nis[k] += best_like.mahalanobis2 / 3.0;
       if (!config_.update_landmarks) continue;
@@ -116,6 +163,12 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
       }
       (*owned)[best] = updated;
     }
+    if (observations_proposal_) p.log_weight += DrawFromObservations(p, base_from_sensor, drawn_z, drawn_landmarks);
+  }
+  if (observations_proposal_ && !usable.empty()) {  // a correction: the carried noise is in the poses now
+    since_correction_ = Rigid2d();
+    motion_covariance_.setZero();
+    for (Particle& p : particles_) p.heading_at_correction = p.pose.rotation();
   }
 
   // Normalize; the most likely particle speaks for the association health.
@@ -218,6 +271,42 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   return health_;
 }
 
+Eigen::Matrix3d PoleParticleFilter::MotionCovariance(double heading_at_correction) const {
+  Eigen::Matrix3d j = Eigen::Matrix3d::Identity();
+  j.topLeftCorner<2, 2>() = Eigen::Rotation2Dd(heading_at_correction).toRotationMatrix();
+  return j * motion_covariance_ * j.transpose();
+}
+
+double PoleParticleFilter::DrawFromObservations(Particle& p, const Rigid2d& base_from_sensor,
+                                                const std::vector<const PoleMeasurement*>& z, const std::vector<int>& landmarks) {
+  Eigen::Vector3d mean(p.pose.translation().x(), p.pose.translation().y(), p.pose.rotation());
+  Eigen::Matrix3d cov = MotionCovariance(p.heading_at_correction);
+  double log_likelihood = 0.0;
+  const double h = 1e-6;
+  for (size_t i = 0; i < z.size(); ++i) {
+    const LandmarkState s = StateOf(p, landmarks[i]);
+    const auto predict = [&](const Eigen::Vector3d& x) { return PredictPole(Rigid2d(x.head<2>(), x(2)) * base_from_sensor, s.mean); };
+    const PredictedPole predicted = predict(mean);
+    Eigen::Matrix3d hx;  // d z / d pose, by central differences
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d e = Eigen::Vector3d::Unit(k) * h;
+      hx.col(k) = Innovation(predict(mean + e).z, predict(mean - e).z) / (2 * h);
+    }
+    const Eigen::Matrix3d innovation_cov = hx * cov * hx.transpose() + predicted.h * s.covariance * predicted.h.transpose() + q_;
+    const Eigen::Matrix3d inverse = innovation_cov.inverse();
+    const Eigen::Vector3d nu = Innovation(*z[i], predicted.z);
+    log_likelihood += -0.5 * nu.dot(inverse * nu) - 0.5 * std::log((2.0 * M_PI * innovation_cov).determinant());
+    const Eigen::Matrix3d gain = cov * hx.transpose() * inverse;
+    mean += gain * nu;
+    cov = (Eigen::Matrix3d::Identity() - gain * hx) * cov;
+    cov = 0.5 * (cov + cov.transpose()).eval();
+  }
+  const Eigen::Matrix3d l = (cov + 1e-12 * Eigen::Matrix3d::Identity()).llt().matrixL();
+  const Eigen::Vector3d x = mean + l * Eigen::Vector3d(random_.Normal(), random_.Normal(), random_.Normal());
+  p.pose = Rigid2d(x.head<2>(), WrapAngle(x(2)));
+  return log_likelihood;
+}
+
 void PoleParticleFilter::ForgetSinceFix() {
   since_fix_.clear();
   since_fix_m_ = 0.0;
@@ -225,7 +314,7 @@ void PoleParticleFilter::ForgetSinceFix() {
 
 bool PoleParticleFilter::InView(const Rigid2d& sensor, const Eigen::Vector3d& landmark) const {
   const PredictedPole p = PredictPole(sensor, landmark);
-  return p.z(0) <= config_.expected_range_m && std::abs(p.z(1)) <= config_.field_of_view_rad / 2;
+  return p.z(0) >= config_.expected_min_range_m && p.z(0) <= config_.expected_range_m && std::abs(p.z(1)) <= config_.field_of_view_rad / 2;
 }
 
 PoleParticleFilter::Explanation PoleParticleFilter::Explain(const Particle& owner, const Rigid2d& now) const {
@@ -309,6 +398,10 @@ bool PoleParticleFilter::Reanchor(const std::vector<std::pair<const PoleMeasurem
 void PoleParticleFilter::Resample() {
   // Systematic (low-variance) resampling: one uniform draw, N equally spaced pointers.
   const size_t n = particles_.size();
+  const double h = config_.resample_kernel_h;
+  const Rigid2d mean = h > 0.0 ? MeanPose() : Rigid2d();
+  const Eigen::Matrix3d kernel_l = h > 0.0 ? (h * h * PoseCovariance() + 1e-12 * Eigen::Matrix3d::Identity()).llt().matrixL().toDenseMatrix()
+                                           : Eigen::Matrix3d::Zero();
   std::vector<Particle> out;
   out.reserve(n);
   const double step = 1.0 / static_cast<double>(n);
@@ -319,6 +412,15 @@ void PoleParticleFilter::Resample() {
     while (cumulative < target && i + 1 < n) cumulative += std::exp(particles_[++i].log_weight);
     out.push_back(particles_[i]);
     out.back().log_weight = -std::log(static_cast<double>(n));
+  }
+  if (h > 0.0) {
+    const double a = std::sqrt(1.0 - h * h);
+    for (Particle& p : out) {
+      const Eigen::Vector3d jitter = kernel_l * Eigen::Vector3d(random_.Normal(), random_.Normal(), random_.Normal());
+      const Eigen::Vector2d xy = a * p.pose.translation() + (1.0 - a) * mean.translation() + jitter.head<2>();
+      const double heading = mean.rotation() + a * WrapAngle(p.pose.rotation() - mean.rotation()) + jitter(2);
+      p.pose = Rigid2d(xy, WrapAngle(heading));
+    }
   }
   particles_ = std::move(out);
 }
@@ -345,6 +447,7 @@ Eigen::Matrix3d PoleParticleFilter::PoseCovariance() const {
     d(2) = WrapAngle(p.pose.rotation() - mean.rotation());
     cov += w * d * d.transpose();
   }
+  if (observations_proposal_ && !particles_.empty()) cov += MotionCovariance(particles_.front().heading_at_correction);
   return cov;
 }
 

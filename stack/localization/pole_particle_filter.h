@@ -37,6 +37,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "stack/common/config.h"
@@ -64,7 +65,23 @@ struct PoleParticleFilterConfig {
   // sidewalk test: 10-20 cm error with updates, 0.3-3 cm without, from the same start).
   bool update_landmarks = false;
 
+  // Where the particles' poses are drawn from. "motion": the motion model alone at each
+  // prediction (FastSLAM 1.0's proposal; the paper's, with its exaggerated a1..a4). "observations":
+  // FastSLAM 2.0's (Montemerlo et al. 2003): between corrections each particle moves noise-free
+  // while the filter carries the motion noise as a covariance in the frame of the last correction;
+  // at a correction each particle's pose is updated by its associated sightings as an EKF, drawn
+  // from that Gaussian, and weighted by the sightings' likelihood under its prior. With a motion
+  // model fitted to the odometry's true noise (a range-bearing robot's), the motion proposal puts
+  // few particles where the sightings say and the set shrinks below the posterior; this one does not.
+  std::string proposal = "motion";
   double resample_ess_fraction = 0.5;
+  // Regularized resampling with kernel shrinkage (Liu and West 2001): after a resampling each
+  // pose moves to a x + (1 - a) mean + N(0, h^2 Sigma), Sigma the set's weighted covariance
+  // before it, a = sqrt(1 - h^2), so the set keeps its mean and spread but not its duplicates.
+  // h = resample_kernel_h; 0 (the chair's default) is plain resampling. Where the motion noise is
+  // small beside the posterior (a range-bearing robot's fitted odometry), duplicates barely part
+  // and the set shrinks to a few poses (docs/range-bearing.md).
+  double resample_kernel_h = 0.0;
   // Health over the last health_window updates with observations: lost when at least
   // lost_min_observations were made and fewer than lost_min_associated of them were associated,
   // and of the distinct map landmarks expected in view over the window (within expected_range_m
@@ -77,6 +94,7 @@ struct PoleParticleFilterConfig {
   double lost_min_associated = 0.3;
   int lost_min_expected = 2;
   double lost_min_seen = 0.3;
+  double expected_min_range_m = 0.0;
   double expected_range_m = 8.0;
   double field_of_view_rad = 4.71;  // the nodding Hokuyo's 270 degrees
   // Re-anchoring (see above); recovery_fraction 0 turns it off.
@@ -108,12 +126,15 @@ struct PoleParticleFilterConfig {
     a("association_gate_chi2", association_gate_chi2, {0.01, 1000.0});
     a("update_landmarks", update_landmarks);
 
+    a("proposal", proposal, OneOf{{"motion", "observations"}});
     a("resample_ess_fraction", resample_ess_fraction, {0.0, 1.0});
+    a("resample_kernel_h", resample_kernel_h, {0.0, 1.0});
     a("health_window", health_window, {1, 100000});
     a("lost_min_observations", lost_min_observations, {1, 100000});
     a("lost_min_associated", lost_min_associated, {0.0, 1.0});
     a("lost_min_expected", lost_min_expected, {1, 100000});
     a("lost_min_seen", lost_min_seen, {0.0, 1.0});
+    a("expected_min_range_m", expected_min_range_m, {0.0, 1000.0});
     a("expected_range_m", expected_range_m, {0.1, 1000.0});
     a("field_of_view_rad", field_of_view_rad, {0.01, 6.3});
     a("recovery_after_updates", recovery_after_updates, {1, 100000});
@@ -155,8 +176,13 @@ class PoleParticleFilter {
   void Initialize(const Rigid2d& pose, const Eigen::Matrix3d& covariance);
   // Odometry (v, omega) over dt_s, and whether a wheel slipped (OdometryStep::slipping).
   void Predict(double v_mps, double omega_radps, double dt_s, bool slipping = false);
-  // The observations of one scan, from a sensor at base_from_sensor on the chair.
-  const LocalizationHealth& Update(const std::vector<PoleMeasurement>& observations, const Rigid2d& base_from_sensor);
+  // The observations of one scan, from a sensor at base_from_sensor on the chair. landmark_ids,
+  // when given (one per observation), are the ids the sensor read (a barcode, a tag; -1: none):
+  // an observation with an id is that map landmark's, without a gate (known correspondence), and
+  // one whose id is not in the map (another robot, an unmapped tag) is no landmark and is
+  // ignored; an observation without one is associated by maximum likelihood (Eq. 20).
+  const LocalizationHealth& Update(const std::vector<PoleMeasurement>& observations, const Rigid2d& base_from_sensor,
+                                   const std::vector<int>& landmark_ids = {});
 
   Rigid2d MeanPose() const;
   Eigen::Matrix3d PoseCovariance() const;
@@ -173,8 +199,16 @@ class PoleParticleFilter {
     Rigid2d pose;
     double log_weight = 0.0;
     double slip_ratio = 0.0;      // this particle's share of the encoder distance lost to the current slip
+    double heading_at_correction = 0.0;  // the observations proposal: its heading at the last correction
     std::shared_ptr<const Overrides> overrides;
   };
+  // The observations proposal: the particle's pose drawn from its prior (the noise-free pose and
+  // the carried motion covariance) updated by the associated sightings; returns the log of their
+  // likelihood under the prior.
+  double DrawFromObservations(Particle& p, const Rigid2d& base_from_sensor, const std::vector<const PoleMeasurement*>& z,
+                              const std::vector<int>& landmarks);
+  // The carried motion covariance in the map frame for a particle of this heading at the last correction.
+  Eigen::Matrix3d MotionCovariance(double heading_at_correction) const;
   LandmarkState StateOf(const Particle& p, int index) const;
   // An EKF update of a landmark by observation z (FastSLAM).
   static LandmarkState Refined(const LandmarkState& s, const PoleMeasurement& z, const PredictedPole& prediction,
@@ -200,7 +234,9 @@ class PoleParticleFilter {
   Explanation Explain(const Particle& owner, const Rigid2d& now) const;
 
   const LandmarkGrid& map_;
+  std::unordered_map<int, int> index_of_id_;  // map landmark id -> index in map_
   PoleParticleFilterConfig config_;
+  bool observations_proposal_ = false;  // config_.proposal == "observations"
   RandomStream random_;
   VelocityMotionModel motion_;
   Eigen::Matrix3d q_;
@@ -215,6 +251,10 @@ class PoleParticleFilter {
   };
   int miss_streak_ = 0;  // updates in a row with near misses and no association
   Rigid2d odometry_;     // the odometry (v, omega) integrated since Initialize, noise-free
+  // The observations proposal: the motion since the last correction (noise-free) and the
+  // covariance of its noise, both in the frame of the pose at that correction.
+  Rigid2d since_correction_;
+  Eigen::Matrix3d motion_covariance_ = Eigen::Matrix3d::Zero();
   struct Scan {
     Rigid2d odometry, base_from_sensor;
     std::vector<PoleMeasurement> observations;

@@ -210,5 +210,65 @@ TEST(LandmarkGrid, FindsExactlyTheLandmarksWithinTheRadius) {
   EXPECT_GE(expected.size(), 4u);
 }
 
+
+// Landmarks 1.5 m apart, all alike (an indoor arena's posts), ids 10..13; the robot at the origin.
+std::vector<MapLandmark> Arena() {
+  std::vector<MapLandmark> out;
+  for (int i = 0; i < 4; ++i) {
+    MapLandmark l;
+    l.id = 10 + i;
+    l.mean = Eigen::Vector3d(3.0, -2.25 + 1.5 * i, 0.0);
+    l.covariance.setZero();
+    out.push_back(l);
+  }
+  return out;
+}
+
+// Sightings whose ids the map does not have (another robot's barcode) are no landmarks: with ids
+// the filter neither counts them nor lets them move the estimate, even where one lies exactly on
+// a map landmark's spot; by geometry alone the same sighting is associated with that landmark.
+TEST(PoleParticleFilter, IdAssociationIgnoresUnknownIds) {
+  const LandmarkGrid map(Arena());
+  const auto seen = [&](int i) { return PredictPole(Rigid2d(), map[static_cast<size_t>(i)].mean).z; };
+  // Landmarks 10 and 11 where they are; "robot 3" seen 0.4 m beside landmark 12's spot, and
+  // "robot 4" exactly on landmark 13's.
+  const std::vector<PoleMeasurement> z = {seen(0), seen(1), PredictPole(Rigid2d(), {3.0, 0.35, 0.0}).z, seen(3)};
+  const std::vector<int> ids = {10, 11, 3, 4};
+  const auto run = [&](const std::vector<PoleMeasurement>& obs, const std::vector<int>& with_ids) {
+    PoleParticleFilter filter(map, {}, RandomStream(5, "filter"));
+    filter.Initialize(Rigid2d(), Eigen::Vector3d(0.04, 0.04, 0.001).asDiagonal());
+    filter.Update(obs, Rigid2d(), with_ids);
+    return std::pair{filter.MeanPose(), filter.health()};
+  };
+  const auto [with_unknown, health] = run(z, ids);
+  const auto [known_only, known_health] = run({z[0], z[1]}, {10, 11});
+  EXPECT_EQ(health.observations, 2) << "the two sightings of other robots are not observations of the map";
+  EXPECT_EQ(health.associated, 2);
+  EXPECT_NEAR((with_unknown.translation() - known_only.translation()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(with_unknown.rotation(), known_only.rotation(), 1e-12);
+  const auto [by_geometry, geometry_health] = run(z, {});
+  EXPECT_EQ(geometry_health.observations, 4);
+  EXPECT_GE(geometry_health.associated, 3) << "by geometry the sighting on landmark 13's spot is landmark 13";
+}
+
+// A sighting's id names its landmark, where geometry would take the nearer one: the robot is 0.6 m
+// off to the left of where it believes it is, so landmark 11 appears where the filter expects 12;
+// by id the filter moves towards the truth, by geometry it stays put.
+TEST(PoleParticleFilter, IdAssociationTakesTheNamedLandmark) {
+  const LandmarkGrid map(Arena());
+  const Rigid2d truth(0.0, 1.5, 0.0);  // believed at the origin
+  std::vector<PoleMeasurement> z;
+  for (int i = 0; i < 3; ++i) z.push_back(PredictPole(truth, map[static_cast<size_t>(i)].mean).z);
+  const auto run = [&](const std::vector<int>& ids) {
+    PoleParticleFilterConfig config;
+    config.particles = 500;
+    PoleParticleFilter filter(map, config, RandomStream(6, "filter"));
+    filter.Initialize(Rigid2d(), Eigen::Vector3d(1.0, 1.0, 0.0001).asDiagonal());
+    for (int k = 0; k < 3; ++k) filter.Update(z, Rigid2d(), ids);
+    return filter.MeanPose();
+  };
+  EXPECT_LT((run({10, 11, 12}).translation() - truth.translation()).norm(), 0.2);
+}
+
 }  // namespace
 }  // namespace sws::localization

@@ -26,6 +26,11 @@ struct VelocityMotionModelConfig {
   double a3 = 0.001;  // rotational noise from translation
   double a4 = 0.1;    // rotational noise from rotation
   double max_slip_ratio = 0.8;
+  // 0: a1..a4 are per prediction step, whatever its length (the paper's). Otherwise they are for a
+  // step of noise_period_s, and a step of dt has variance (noise_period_s / dt) times theirs, so
+  // that the pose's spread over a stretch of time does not depend on how often it is predicted
+  // (a range-bearing log interleaves odometry and sightings at their own rates).
+  double noise_period_s = 0.0;
 
   template <class A>
   void Visit(A& a) {
@@ -34,6 +39,7 @@ struct VelocityMotionModelConfig {
     a("a3", a3, {0.0, 100.0});
     a("a4", a4, {0.0, 100.0});
     a("max_slip_ratio", max_slip_ratio, {0.0, 1.0});
+    a("noise_period_s", noise_period_s, {0.0, 1e3});
   }
 };
 
@@ -45,8 +51,13 @@ class VelocityMotionModel {
  public:
   explicit VelocityMotionModel(const VelocityMotionModelConfig& config = {}) : config_(config) {}
 
-  // Variances of the noisy control (v', omega') for the commanded or measured (v, omega).
-  Eigen::Vector2d ControlVariance(double v_mps, double omega_radps) const;
+  // Variances of the noisy control (v', omega') for the commanded or measured (v, omega) over a
+  // step of dt_s (see noise_period_s).
+  Eigen::Vector2d ControlVariance(double v_mps, double omega_radps, double dt_s) const;
+  // The covariance of the pose after dt_s from `pose` with `covariance`: carried through the arc's
+  // Jacobians in the pose (G) and in the control (V), G C G' + V M V' with M the control variance.
+  Eigen::Matrix3d Propagate(const Rigid2d& pose, double v_mps, double omega_radps, double dt_s,
+                            const Eigen::Matrix3d& covariance) const;
   // One sample of the pose after dt_s.
   Rigid2d Sample(const Rigid2d& pose, double v_mps, double omega_radps, double dt_s, RandomStream& random) const;
 

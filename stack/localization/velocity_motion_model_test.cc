@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "stack/common/angle.h"
+
 namespace sws::localization {
 namespace {
 
@@ -29,7 +31,7 @@ TEST(VelocityMotionModel, SampleMomentsMatchTheAnalyticOnes) {
   const Rigid2d start(3.0, -1.0, 0.4);
   const double dt = 0.1;
   for (const auto& [v, w] : {std::pair{1.0, 0.0}, std::pair{0.8, 0.5}, std::pair{0.2, -1.0}}) {
-    const Eigen::Vector2d var = model.ControlVariance(v, w);
+    const Eigen::Vector2d var = model.ControlVariance(v, w, dt);
     EXPECT_NEAR(var(0), 0.05 * v * v + 0.01 * w * w, 1e-15);
     EXPECT_NEAR(var(1), 0.001 * v * v + 0.1 * w * w, 1e-15);
     const auto as_vector = [&](const Rigid2d& p) {
@@ -59,6 +61,27 @@ TEST(VelocityMotionModel, SampleMomentsMatchTheAnalyticOnes) {
       EXPECT_NEAR(cov(i, i), analytic(i, i), 0.02 * analytic(i, i) + 1e-14) << v << " " << w << " " << i;
     }
   }
+}
+
+// With noise_period_s the spread over a stretch of time is the same however often it is predicted:
+// ten steps of 0.01 s end as spread out as one of 0.1 s; without it ten steps spread less.
+TEST(VelocityMotionModel, NoisePeriodMakesTheSpreadIndependentOfTheStep) {
+  const auto spread = [](double period_s, int steps) {
+    VelocityMotionModelConfig c;
+    c.noise_period_s = period_s;
+    const VelocityMotionModel model(c);
+    RandomStream random(52, "motion");
+    double sum2 = 0.0;
+    const int n = 20000;
+    for (int i = 0; i < n; ++i) {
+      Rigid2d p;
+      for (int k = 0; k < steps; ++k) p = model.Sample(p, 1.0, 0.3, 0.1 / steps, random);
+      sum2 += WrapAngle(p.rotation() - 0.03) * WrapAngle(p.rotation() - 0.03);
+    }
+    return std::sqrt(sum2 / n);
+  };
+  EXPECT_NEAR(spread(0.1, 10) / spread(0.1, 1), 1.0, 0.03);
+  EXPECT_NEAR(spread(0.0, 10) / spread(0.0, 1), 1.0 / std::sqrt(10.0), 0.03);
 }
 
 }  // namespace

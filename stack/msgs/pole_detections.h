@@ -13,6 +13,7 @@ struct PoleDetection {
   double range_m = 0.0;      // sensor origin to the pole's centre
   double bearing_rad = 0.0;  // REP-103: 0 = sensor x (forward), counter-clockwise positive, (-pi, pi]
   double radius_m = -1.0;    // signature: the pole's radius; < 0 when unknown
+  int landmark_id = -1;      // the landmark's id when the sensor tells it (a barcode, a tag); -1 when not
 };
 
 struct PoleDetections {

@@ -39,13 +39,19 @@ ImportSummary ImportRangeBearing(const RangeBearingFiles& files, const fs::path&
   }
 
   std::vector<msgs::PoleDetections> poles;
+  int64_t with_id = 0, other_ids = 0;
   const std::vector<TextRow> obs_rows = ReadTextTable(files.observations, 4, 5);
   CheckTimesIncrease(files.observations, obs_rows, true);
   for (const TextRow& r : obs_rows) {
     if (!(r.values[2] > 0)) throw InputError(fmt::format("{}:{}: range {} m is not positive", files.observations.string(), r.line, r.values[2]));
+    const int id = static_cast<int>(r.values[1]);
+    if (r.values[1] != id || id < -1)
+      throw InputError(fmt::format("{}:{}: landmark id {} is not an integer >= -1", files.observations.string(), r.line, r.values[1]));
+    with_id += id >= 0;
+    other_ids += id >= 0 && !ids.contains(id);
     const Time t = DatasetTime(r.values[0]);
-    if (poles.empty() || poles.back().stamp != t) poles.push_back({t, "base_link", {}});
-    poles.back().detections.push_back({r.values[2], r.values[3], r.values.size() > 4 ? r.values[4] : -1.0});
+    if (poles.empty() || poles.back().stamp != t) poles.push_back({t, "sensor", {}});
+    poles.back().detections.push_back({r.values[2], r.values[3], r.values.size() > 4 ? r.values[4] : -1.0, id});
   }
 
   std::vector<msgs::PoseStamped> truth;
@@ -70,10 +76,11 @@ ImportSummary ImportRangeBearing(const RangeBearingFiles& files, const fs::path&
   meta.extra["landmarks"] = landmarks.dump();
   meta.extra["map_origin"] = OriginJson(kRangeBearingOrigin).dump();
   meta.extra["map_origin_note"] = "placeholder: the files are in local metres";
+  if (!files.robot_json.empty()) meta.extra["range_bearing_robot"] = files.robot_json;
   if (files.wheelbase_m) meta.extra["wheelbase_m"] = fmt::format("{}", *files.wheelbase_m);
   LogWriter log(out, meta);
   log.AddStream("odometry", MessageType::kVelocityCommand, "base_link");
-  log.AddStream("poles", MessageType::kPoleDetections, "base_link");
+  log.AddStream("poles", MessageType::kPoleDetections, "sensor");
   if (files.ground_truth) log.AddStream("ground_truth", MessageType::kPoseStamped, "map", "base_link");
   for (const msgs::VelocityCommand& m : odometry) log.Write("odometry", m);
   for (const msgs::PoleDetections& m : poles) log.Write("poles", m);
@@ -85,6 +92,8 @@ ImportSummary ImportRangeBearing(const RangeBearingFiles& files, const fs::path&
   s.Add("odometry", odometry);
   s.Add("poles", poles);
   if (files.ground_truth) s.Add("ground_truth", truth);
+  s.stream_counts["observations_with_id"] = with_id;
+  s.stream_counts["observations_of_other_ids"] = other_ids;
   return s;
 }
 
