@@ -12,8 +12,8 @@
 #include "apps/sws/progress_bar.h"
 #include "apps/sws/seed_list.h"
 #include "scenarios/scenario_run.h"
-#include "sim/render/box_plot.h"
-#include "sim/render/trajectory_plot.h"
+#include "sim/plot/box_plot.h"
+#include "sim/plot/trajectory_plot.h"
 #include "stack/common/statistics.h"
 #include "stack/io/output_files.h"
 

@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "apps/sws/commands.h"
-#include "sim/render/image.h"
+#include "sim/plot/image.h"
 #include "sim/render/world_views.h"
 #include "stack/io/output_files.h"
 #include "worlds/mjcf_writer.h"

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "sim/render/camera_view.h"
-#include "sim/render/image.h"
+#include "sim/plot/image.h"
 #include "sim/render/overlay.h"
 
 namespace sws::sim {

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "sim/render/image.h"
+#include "sim/plot/image.h"
 #include "worlds/world.h"
 
 namespace sws::sim {

@@ -1,4 +1,4 @@
-#include "sim/render/image.h"
+#include "sim/plot/image.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>

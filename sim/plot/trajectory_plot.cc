@@ -1,4 +1,4 @@
-#include "sim/render/trajectory_plot.h"
+#include "sim/plot/trajectory_plot.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <utility>
 #include <stdexcept>
 
-#include "sim/render/plot_axis.h"
+#include "sim/plot/plot_axis.h"
 
 namespace sws::sim {
 namespace {

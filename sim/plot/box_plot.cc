@@ -1,12 +1,12 @@
-#include "sim/render/box_plot.h"
+#include "sim/plot/box_plot.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
-#include "sim/render/bitmap_font.h"
-#include "sim/render/plot_axis.h"
+#include "sim/plot/bitmap_font.h"
+#include "sim/plot/plot_axis.h"
 
 namespace sws::sim {
 namespace {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/render/image.h"
+#include "sim/plot/image.h"
 
 namespace sws::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/render/trajectory_plot.h"
+#include "sim/plot/trajectory_plot.h"
 
 #include <gtest/gtest.h>
 

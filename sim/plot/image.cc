@@ -1,4 +1,4 @@
-#include "sim/render/image.h"
+#include "sim/plot/image.h"
 
 #include <png.h>
 #include <unistd.h>

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/render/bitmap_font.h"
-#include "sim/render/image.h"
+#include "sim/plot/bitmap_font.h"
+#include "sim/plot/image.h"
 
 namespace sws::sim {
 

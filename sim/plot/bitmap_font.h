@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <string>
 
-#include "sim/render/image.h"
+#include "sim/plot/image.h"
 
 namespace sws::sim {
 

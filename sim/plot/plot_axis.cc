@@ -1,4 +1,4 @@
-#include "sim/render/plot_axis.h"
+#include "sim/plot/plot_axis.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "sim/render/bitmap_font.h"
+#include "sim/plot/bitmap_font.h"
 
 #include <algorithm>
 

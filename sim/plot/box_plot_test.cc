@@ -1,4 +1,4 @@
-#include "sim/render/box_plot.h"
+#include "sim/plot/box_plot.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "sim/render/bitmap_font.h"
+#include "sim/plot/bitmap_font.h"
 
 namespace sws::sim {
 namespace {
