@@ -1,7 +1,9 @@
 #include "robot/robot_spec.h"
+#include "robot/footprint.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 namespace sws::robot {
@@ -39,6 +41,26 @@ TEST(RobotSpec, UnknownRobotAndBadFieldsAreErrors) {
   }
   std::ofstream(file) << "name: x\nbase: {kinematics: hover}\n";
   EXPECT_THROW(LoadRobotSpec(file), InputError);
+}
+
+// The trike's footprint sits half a wheelbase ahead of its rear axle (its base origin); a box
+// beside the turned trike touches it only where the rotated rectangle reaches, and a point's
+// distance is measured to the rectangle's nearest edge.
+TEST(Footprint, TheTrikesRectangleSitsAheadOfItsRearAxle) {
+  const RobotSpec trike = LoadRobotSpec(RobotSpecPath("trike"));
+  const Footprint f = FootprintOf(trike.base);
+  EXPECT_DOUBLE_EQ(f.front_m() - f.rear_m(), trike.base.wheelbase_m);
+  EXPECT_DOUBLE_EQ(f.front_m() + f.rear_m(), trike.base.length_m);
+  EXPECT_DOUBLE_EQ(2 * f.half_width_m, trike.base.width_m);
+  const Footprint square{0.0, 1.0, 1.0};  // 2 x 2 m about the origin
+  const Rigid2d turned(0.0, 0.0, M_PI / 4);  // its corners reach sqrt(2) along the axes
+  EXPECT_TRUE(square.Overlaps(turned, Eigen::AlignedBox2d(Eigen::Vector2d(1.3, -0.1), Eigen::Vector2d(2.0, 0.1))));
+  EXPECT_FALSE(square.Overlaps(turned, Eigen::AlignedBox2d(Eigen::Vector2d(1.3, 1.0), Eigen::Vector2d(2.0, 2.0))));
+  EXPECT_FALSE(square.Overlaps(Rigid2d(), Eigen::AlignedBox2d(Eigen::Vector2d(1.3, -0.1), Eigen::Vector2d(2.0, 0.1))));
+  EXPECT_NEAR(square.Distance(Rigid2d(), {3.0, 0.0}), 2.0, 1e-12);
+  EXPECT_NEAR(square.Distance(Rigid2d(), {0.5, 0.5}), 0.0, 1e-12);
+  EXPECT_NEAR(square.Distance(turned, {3.0, 0.0}), 3.0 - std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(square.CircumRadius(), std::sqrt(2.0), 1e-12);
 }
 
 }  // namespace sws::robot

@@ -33,12 +33,8 @@ constexpr double kThinPostRadius = 0.06;  // m, as the collision monitor has the
 constexpr double kCrawlSpeed = 0.25;      // m/s, picking a way through where nothing faster passes
 constexpr double kMaxCorrection = 0.6;    // 1/m, the footprint check's largest change of curvature
 
-// Distance from p to the rectangle [-rear, front] x [-half_width, half_width] of the base frame (0 inside).
 double FootprintDistance(const Rigid2d& map_from_base, const DrivenRobot& r, const Eigen::Vector2d& p) {
-  const Eigen::Vector2d l = map_from_base.inverse() * p;
-  const double dx = std::max({-r.rear_m - l.x(), l.x() - r.front_m, 0.0});
-  const double dy = std::max(std::abs(l.y()) - r.half_width_m, 0.0);
-  return std::hypot(dx, dy);
+  return r.footprint.Distance(map_from_base, p);
 }
 
 // Distance between the footprint and the segment ab (0 when it crosses the footprint).
@@ -50,7 +46,8 @@ double FootprintDistance(const Rigid2d& map_from_base, const DrivenRobot& r, con
   const Eigen::Vector2d d = lb - la;
   double t0 = 0, t1 = 1;
   const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
-  const double q[4] = {la.x() + r.rear_m, r.front_m - la.x(), la.y() + r.half_width_m, r.half_width_m - la.y()};
+  const robot::Footprint& f = r.footprint;
+  const double q[4] = {la.x() + f.rear_m(), f.front_m() - la.x(), la.y() + f.half_width_m, f.half_width_m - la.y()};
   bool crosses = true;
   for (int i = 0; i < 4 && crosses; ++i) {
     if (std::abs(p[i]) < 1e-12) {
@@ -64,32 +61,17 @@ double FootprintDistance(const Rigid2d& map_from_base, const DrivenRobot& r, con
   }
   if (crosses) return 0.0;
   double dist = std::min(FootprintDistance(map_from_base, r, a), FootprintDistance(map_from_base, r, b));
-  const Eigen::Vector2d corners[4] = {
-      {-r.rear_m, -r.half_width_m}, {r.front_m, -r.half_width_m}, {r.front_m, r.half_width_m}, {-r.rear_m, r.half_width_m}};
-  for (const auto& c : corners) dist = std::min(dist, SegmentDistance(c, la, lb));
+  for (const auto& c : f.Corners(Rigid2d())) dist = std::min(dist, SegmentDistance(c, la, lb));
   return dist;
 }
 
 // Distance between the footprint and an axis-aligned box (0 when they overlap): two convex polygons,
 // apart when an axis separates them, and then nearest at a corner of one of them.
 double FootprintDistance(const Rigid2d& map_from_base, const DrivenRobot& r, const worlds::AlignedBox2d& box) {
-  const Eigen::Vector2d corners[4] = {map_from_base * Eigen::Vector2d(-r.rear_m, -r.half_width_m),
-                                      map_from_base * Eigen::Vector2d(r.front_m, -r.half_width_m),
-                                      map_from_base * Eigen::Vector2d(r.front_m, r.half_width_m),
-                                      map_from_base * Eigen::Vector2d(-r.rear_m, r.half_width_m)};
+  if (r.footprint.Overlaps(map_from_base, box)) return 0.0;
   const Eigen::Vector2d box_corners[4] = {box.min(), {box.max().x(), box.min().y()}, box.max(), {box.min().x(), box.max().y()}};
-  const Eigen::Matrix2d rot = map_from_base.RotationMatrix();
-  const Eigen::Vector2d axes[4] = {Eigen::Vector2d::UnitX(), Eigen::Vector2d::UnitY(), rot.col(0), rot.col(1)};
-  bool separated = false;
-  for (const Eigen::Vector2d& a : axes) {
-    double lo1 = 1e18, hi1 = -1e18, lo2 = 1e18, hi2 = -1e18;
-    for (const auto& p : corners) lo1 = std::min(lo1, p.dot(a)), hi1 = std::max(hi1, p.dot(a));
-    for (const auto& p : box_corners) lo2 = std::min(lo2, p.dot(a)), hi2 = std::max(hi2, p.dot(a));
-    separated = separated || hi1 < lo2 || hi2 < lo1;
-  }
-  if (!separated) return 0.0;
   double d = 1e18;
-  for (const auto& p : corners) d = std::min(d, box.exteriorDistance(p));
+  for (const auto& p : r.footprint.Corners(map_from_base)) d = std::min(d, box.exteriorDistance(p));
   for (const auto& p : box_corners) d = std::min(d, FootprintDistance(map_from_base, r, p));
   return d;
 }
@@ -98,9 +80,7 @@ double FootprintDistance(const Rigid2d& map_from_base, const DrivenRobot& r, con
 
 DrivenRobot DrivenRobotOf(const robot::BaseSpec& base) {
   const bool tricycle = base.kinematics == "tricycle";
-  const double center = tricycle ? base.wheelbase_m / 2 : 0.0;
-  return {center + base.length_m / 2, base.length_m / 2 - center, base.width_m / 2,
-          tricycle ? base.wheelbase_m / std::tan(base.max_steer_rad) : 0.0, base.response_time_s};
+  return {robot::FootprintOf(base), tricycle ? base.wheelbase_m / std::tan(base.max_steer_rad) : 0.0, base.response_time_s};
 }
 
 double DrivePath::Length() const {
@@ -156,7 +136,7 @@ DrivePath DestinationPath(const worlds::World& world, const std::string& from, c
 RouteDriver::RouteDriver(DrivePath path, const RouteDriverConfig& config, RandomStream random, const worlds::World* world,
                          double half_width_m)
     : RouteDriver(std::move(path), config, std::move(random), world,
-                  DrivenRobot{half_width_m, half_width_m, half_width_m, 0.0, 0.0}) {}
+                  DrivenRobot{robot::Footprint{0.0, half_width_m, half_width_m}, 0.0, 0.0}) {}
 
 RouteDriver::RouteDriver(DrivePath path, const RouteDriverConfig& config, RandomStream random, const worlds::World* world,
                          const DrivenRobot& robot, const worlds::PedestrianCrowd* pedestrians)
@@ -167,7 +147,7 @@ RouteDriver::RouteDriver(DrivePath path, const RouteDriverConfig& config, Random
       pedestrians_(pedestrians),
       robot_(robot) {
   SWS_CHECK(path_.points.size() >= 2, "a drive path needs two points");
-  SWS_CHECK(robot.front_m > -robot.rear_m && robot.half_width_m > 0, "a driven robot needs a footprint");
+  SWS_CHECK(robot.footprint.half_length_m > 0 && robot.footprint.half_width_m > 0, "a driven robot needs a footprint");
   if (world_) {
     obstacles_ = worlds::SidewalkObstacles(*world_);
     // Thin posts at the property line (fence posts, window and door supports), with the radius the
@@ -210,7 +190,7 @@ double RouteDriver::ClearOffset(const Eigen::Vector2d& xy, double t_s, double wa
                                 bool* walker) const {
   *wait = *walker = false;
   // Recovering, the driver goes further out (as far as the sidewalk allows) and passes closer.
-  const double wide = std::min(config_.wide_dodge_m, room_ - robot_.half_width_m - 0.1);
+  const double wide = std::min(config_.wide_dodge_m, room_ - robot_.footprint.half_width_m - 0.1);
   const double reach = level_ >= 1 ? std::max(config_.max_dodge_m, wide) : config_.max_dodge_m;
   const double clearance = level_ >= 2 ? config_.clearance_m / 3 : config_.clearance_m;
   wanted = std::clamp(wanted, -reach, reach);
@@ -240,7 +220,7 @@ double RouteDriver::ClearOffset(const Eigen::Vector2d& xy, double t_s, double wa
     consider(PedestrianAt(k, t_s), p.radius_m, true, p.walking);
   }
   // Free space between the robot's side at offset d and what it passes.
-  auto gap = [&](double d, const Ahead& a) { return std::abs(a.lateral - d) - robot_.half_width_m - a.radius; };
+  auto gap = [&](double d, const Ahead& a) { return std::abs(a.lateral - d) - robot_.footprint.half_width_m - a.radius; };
   auto blocked = [&](double d) {
     for (const Ahead& a : ahead) {
       if (gap(d, a) < clearance) return true;
@@ -332,7 +312,7 @@ std::optional<RouteDriver::Arc> RouteDriver::CheckedArc(const Rigid2d& map_from_
   auto length = [&](double speed) {
     return std::copysign(std::max(0.3, std::max(std::abs(speed), speed_now_) * config_.check_ahead_s), speed);
   };
-  const double reach = std::max({robot_.front_m, robot_.rear_m, robot_.half_width_m}) * 1.5 + 0.5;
+  const double reach = std::max({robot_.footprint.front_m(), robot_.footprint.rear_m(), robot_.footprint.half_width_m}) * 1.5 + 0.5;
   const Nearby near = SceneryNear(map_from_base.translation(), t_s, std::abs(length(speed_mps)) + reach);
   // No closer than the margin to anything, nor (already closer) any closer than now.
   const double need = std::min(config_.check_margin_m, Clearance(map_from_base, near)) - 1e-3;
@@ -358,7 +338,7 @@ std::optional<RouteDriver::Arc> RouteDriver::CheckedArc(const Rigid2d& map_from_
     for (const Eigen::Vector2d& q : local) d = std::min(d, (q - p).norm());
     return d;
   };
-  const double allowed = std::max(room_ - robot_.half_width_m, off_path(map_from_base.translation()));
+  const double allowed = std::max(room_ - robot_.footprint.half_width_m, off_path(map_from_base.translation()));
   for (int i = 0; i < 3; ++i) {
     if (i > 0 && speeds[i] >= speeds[i - 1]) continue;
     const double drive = i == 0 ? std::min(speed_mps, config_.corner_speed_mps) : speeds[i];

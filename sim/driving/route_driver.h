@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "robot/footprint.h"
 #include "robot/robot_spec.h"
 #include "stack/common/config.h"
 #include "stack/common/random.h"
@@ -71,17 +72,14 @@ struct DrivePath {
   Rigid2d StartPose() const;
 };
 
-// What the driver knows of the robot it drives: the footprint, a rectangle in the base frame from
-// rear_m behind the origin to front_m ahead of it and half_width_m to either side; the tightest
+// What the driver knows of the robot it drives: the footprint (robot/footprint.h); the tightest
 // turn it makes (0: turns on the spot); how long it takes to follow a new command.
 struct DrivenRobot {
-  double front_m = 0.35;
-  double rear_m = 0.35;
-  double half_width_m = 0.35;
+  robot::Footprint footprint{0.0, 0.35, 0.35};
   double min_turn_radius_m = 0.0;
   double response_time_s = 0.0;
 };
-// As the collision monitor sees a robot's base (a tricycle's origin is on its rear axle).
+// As the collision monitor sees a robot's base (its footprint).
 DrivenRobot DrivenRobotOf(const robot::BaseSpec& base);
 
 // The loop of a world (counter-clockwise, or clockwise when reversed).

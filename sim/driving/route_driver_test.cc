@@ -196,15 +196,15 @@ TEST(RouteDriver, KnowsTheFootprintOfTheRobotItDrives) {
     SCOPED_TRACE(name);
     const robot::BaseSpec base = robot::LoadRobotSpec(robot::RobotSpecPath(name)).base;
     const DrivenRobot r = DrivenRobotOf(base);
-    EXPECT_DOUBLE_EQ(r.front_m + r.rear_m, base.length_m);
-    EXPECT_DOUBLE_EQ(2 * r.half_width_m, base.width_m);
+    EXPECT_DOUBLE_EQ(r.footprint.front_m() + r.footprint.rear_m(), base.length_m);
+    EXPECT_DOUBLE_EQ(2 * r.footprint.half_width_m, base.width_m);
     EXPECT_DOUBLE_EQ(r.response_time_s, base.response_time_s);
   }
   const robot::BaseSpec trike = robot::LoadRobotSpec(robot::RobotSpecPath("trike")).base;
   const DrivenRobot t = DrivenRobotOf(trike);
   // The rear axle is near the back (the nose reaches 1.5 m ahead of it, the tail 0.4 m behind),
   // and the steering turns it about a centre wheelbase / tan(max steer) to the side.
-  EXPECT_GT(t.front_m, 3 * t.rear_m);
+  EXPECT_GT(t.footprint.front_m(), 3 * t.footprint.rear_m());
   EXPECT_NEAR(t.min_turn_radius_m * std::tan(trike.max_steer_rad), trike.wheelbase_m, 1e-12);
   EXPECT_EQ(DrivenRobotOf(robot::LoadRobotSpec(robot::RobotSpecPath("wheelchair")).base).min_turn_radius_m, 0.0);
 }

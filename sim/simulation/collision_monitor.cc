@@ -7,11 +7,8 @@
 
 namespace sws::sim {
 
-CollisionMonitor::CollisionMonitor(const worlds::World& world, const robot::BaseSpec& base) : world_(world) {
-  const double cx = base.kinematics == "tricycle" ? base.wheelbase_m / 2 : 0.0;
-  x_min_ = cx - base.length_m / 2;
-  x_max_ = cx + base.length_m / 2;
-  half_width_ = base.width_m / 2;
+CollisionMonitor::CollisionMonitor(const worlds::World& world, const robot::BaseSpec& base)
+    : world_(world), footprint_(robot::FootprintOf(base)) {
   for (const worlds::FootprintCircle& c : worlds::SidewalkObstacles(world)) static_circles_.push_back({c.center, c.radius_m, c.name});
   for (const worlds::Distractor& d : world.distractors) {
     const bool thin_post = d.type == worlds::DistractorType::kWindowSupport || d.type == worlds::DistractorType::kDoorSupport ||
@@ -22,30 +19,18 @@ CollisionMonitor::CollisionMonitor(const worlds::World& world, const robot::Base
 
 bool CollisionMonitor::Touches(const Rigid2d& map_from_base, const Eigen::Vector2d& c, double r) const {
   const Eigen::Vector2d local = map_from_base.inverse() * c;
-  const Eigen::Vector2d nearest(std::clamp(local.x(), x_min_, x_max_), std::clamp(local.y(), -half_width_, half_width_));
+  const double half_width = footprint_.half_width_m;
+  const Eigen::Vector2d nearest(std::clamp(local.x(), footprint_.min_x_m(), footprint_.front_m()), std::clamp(local.y(), -half_width, half_width));
   return (local - nearest).norm() < r;
 }
 
 bool CollisionMonitor::Touches(const Rigid2d& map_from_base, const worlds::AlignedBox2d& box) const {
-  // Separating axis test between the footprint (oriented) and the box (axis aligned).
-  const Eigen::Matrix2d rot = map_from_base.RotationMatrix();
-  const Eigen::Vector2d corners_local[4] = {{x_min_, -half_width_}, {x_max_, -half_width_}, {x_max_, half_width_}, {x_min_, half_width_}};
-  Eigen::Vector2d corners[4];
-  for (int i = 0; i < 4; ++i) corners[i] = map_from_base * corners_local[i];
-  const Eigen::Vector2d box_corners[4] = {box.min(), {box.max().x(), box.min().y()}, box.max(), {box.min().x(), box.max().y()}};
-  const Eigen::Vector2d axes[4] = {Eigen::Vector2d::UnitX(), Eigen::Vector2d::UnitY(), rot.col(0), rot.col(1)};
-  for (const Eigen::Vector2d& a : axes) {
-    double lo1 = 1e18, hi1 = -1e18, lo2 = 1e18, hi2 = -1e18;
-    for (const auto& p : corners) lo1 = std::min(lo1, p.dot(a)), hi1 = std::max(hi1, p.dot(a));
-    for (const auto& p : box_corners) lo2 = std::min(lo2, p.dot(a)), hi2 = std::max(hi2, p.dot(a));
-    if (hi1 < lo2 || hi2 < lo1) return false;
-  }
-  return true;
+  return footprint_.Overlaps(map_from_base, box);
 }
 
 int CollisionMonitor::Check(const Rigid3d& map_from_base, double t, const worlds::PedestrianCrowd& pedestrians) {
   const Rigid2d pose(map_from_base.translation().head<2>(), map_from_base.Yaw());
-  const double reach = std::max({std::abs(x_min_), std::abs(x_max_), half_width_}) * 1.5 + 1.0;
+  const double reach = std::max({std::abs(footprint_.min_x_m()), std::abs(footprint_.front_m()), footprint_.half_width_m}) * 1.5 + 1.0;
   std::vector<std::string> now;
   for (const Circle& c : static_circles_) {
     if ((c.center - pose.translation()).norm() < reach + c.radius && Touches(pose, c.center, c.radius)) now.push_back(c.name);

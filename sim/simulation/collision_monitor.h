@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "robot/footprint.h"
 #include "robot/robot_spec.h"
 #include "stack/common/rigid_transform.h"
 #include "worlds/pedestrian_crowd.h"
@@ -39,7 +40,7 @@ class CollisionMonitor {
   bool Touches(const Rigid2d& map_from_base, const worlds::AlignedBox2d& box) const;
 
   const worlds::World& world_;
-  double x_min_, x_max_, half_width_;
+  robot::Footprint footprint_;
   std::vector<Circle> static_circles_;
   std::vector<std::string> in_contact_;
   std::vector<CollisionEvent> events_;

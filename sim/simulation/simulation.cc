@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "robot/footprint.h"
 #include "sim/vehicle/robot_mjcf.h"
 #include "stack/common/error.h"
 #include "worlds/mjcf_writer.h"
@@ -59,9 +60,9 @@ Simulation::Simulation(const worlds::World& world, const robot::RobotSpec& robot
 }
 
 worlds::FootprintDisc FootprintDiscOf(const robot::BaseSpec& base, const Rigid3d& map_from_base) {
-  const double center_x = base.kinematics == "tricycle" ? base.wheelbase_m / 2 : 0.0;
-  const Eigen::Vector3d center = map_from_base * Eigen::Vector3d(center_x, 0, 0);
-  return {center.head<2>(), std::hypot(base.length_m / 2, base.width_m / 2)};
+  const robot::Footprint footprint = robot::FootprintOf(base);
+  const Eigen::Vector3d center = map_from_base * Eigen::Vector3d(footprint.center_x_m, 0, 0);
+  return {center.head<2>(), footprint.CircumRadius()};
 }
 
 void Simulation::MovePedestrians() {
