@@ -11,6 +11,14 @@
 
 namespace sws::mapping {
 
+io::Json SegmentationStats::ToJson() const {
+  return {{"scans", scans},          {"slow_scans", slow_scans}, {"windows", windows},
+          {"points", points},        {"clusters", clusters},
+          {"verdicts", verdicts},    {"edge_rejected", edge_rejected},
+          {"wall_rejected", wall_rejected}, {"stems", stems},
+          {"duplicates", duplicates}};
+}
+
 void SegmentationStats::Add(const SegmentationStats& o) {
   scans += o.scans;
   windows += o.windows;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "stack/io/geojson.h"
 #include "stack/io/swslog_reader.h"
 #include "stack/mapping/pose_track.h"
 #include "stack/mapping/trike_log.h"
@@ -124,6 +125,8 @@ struct SegmentationStats {
   double register_s = 0, ground_s = 0, cluster_s = 0, gates_s = 0;  // wall time per stage
   std::vector<ClusterTrace>* trace = nullptr;  // when set, every cluster is recorded
   void Add(const SegmentationStats& o);
+  // map.json's "segmentation" (docs/map-files.md), without the candidates' count.
+  io::Json ToJson() const;
 };
 
 // The poles standing in a cluster that failed the gates because clutter at their foot joined

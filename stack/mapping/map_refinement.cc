@@ -59,6 +59,20 @@ Rigid2d Planar(const Rigid3d& t) { return Rigid2d(t.translation().head<2>(), t.Y
 
 }  // namespace
 
+io::Json MapRefinementResult::StatsJson() const {
+  return {{"rear_scans", scans},
+          {"detections", detections},
+          {"ground_rejected", ground_rejected},
+          {"moving_rejected", moving_rejected},
+          {"discarded", outcomes.discarded},
+          {"updated", outcomes.updated},
+          {"moved_from_v1", outcomes.moved_from_prior},
+          {"anchored", outcomes.anchored},
+          {"anchors_tagged", anchors_tagged},
+          {"refined", refined},
+          {"unrefined", unrefined}};
+}
+
 std::vector<RearScan> DetectRearPoles(const io::LogReader& log, const TrikeGeometry& geometry, const PoseTrack& track,
                                       const MapRefinementConfig& config, const TrikeStreams& streams,
                                       RearDetectionStats* stats) {

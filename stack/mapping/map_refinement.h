@@ -95,6 +95,7 @@ struct MapRefinementResult {
   std::vector<Eigen::Vector2d> detections_on_v1;
   // For the self-check (refinement "smoother" only; empty from the EKF SLAM).
   MapQualityEvidence quality_evidence;
+  io::Json StatsJson() const;  // map.json's "refinement_stats"
 };
 
 // The rear lidar's pole detections of one scan that passed the ground and static-object tests

@@ -95,6 +95,13 @@ class DeadReckoning {
 
 }  // namespace
 
+io::Json MapSmoothingStats::ToJson() const {
+  return {{"keyframes", keyframes}, {"gps_fixes", gps_fixes}, {"side_observations", side_observations},
+          {"rear_observations", rear_observations}, {"rear_unassociated", rear_unassociated}, {"anchor_priors", anchor_priors},
+          {"merged", merged}, {"unconfirmed", unconfirmed}, {"iterations", iterations},
+          {"initial_cost", initial_cost}, {"final_cost", final_cost}};
+}
+
 MapRefinementResult SmoothMap(const io::LogReader& log, const TrikeGeometry& geometry, const PoseTrack& track,
                               const std::vector<LandmarkCandidate>& candidates,
                               const std::vector<std::vector<int>>& members, const LandmarkMap& v1,

@@ -111,6 +111,7 @@ struct MapSmoothingStats {
   int unconfirmed = 0;        // dropped: taller than the rear scan plane, never seen by the rear lidar
   int iterations = 0;
   double initial_cost = 0.0, final_cost = 0.0;
+  io::Json ToJson() const;  // map.json's "smoothing_stats"
 };
 
 // track: the poses M_v1 was built with (initial guess and pitch for the odometry's ground
