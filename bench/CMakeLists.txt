@@ -43,7 +43,7 @@ target_link_libraries(clustering_benchmark PRIVATE stack_perception benchmark::b
 # Rear-lidar pole detections on a simulated trike log against the world's true poles
 # (bench/rear_pole_detection_benchmark.cc): the refinement's input biases.
 add_executable(rear_pole_detection_benchmark rear_pole_detection_benchmark.cc)
-target_link_libraries(rear_pole_detection_benchmark PRIVATE stack_mapping CLI11::CLI11 nlohmann_json::nlohmann_json sws_warnings)
+target_link_libraries(rear_pole_detection_benchmark PRIVATE scenarios_localize stack_mapping CLI11::CLI11 nlohmann_json::nlohmann_json sws_warnings)
 
 # The chair's particle-filter update against particles and map size (bench/localization_benchmark.cc).
 add_executable(localization_benchmark localization_benchmark.cc)

@@ -1,28 +1,28 @@
 #!/usr/bin/env bash
-# Mapping quality benchmark (issue 4): for lehigh_loop run seeds 1-5 and second_block, generate
-# the world, record the trike lap, build the map with the world's anchors.yaml and score v1 and v2.
-# Prints one JSON line per run and map version; writes everything under OUT (default
-# out/bench/mapping). Takes about 1.5 min per run on a 2-core machine.
-#   bash bench/mapping_quality.sh [OUT] [SEEDS...]
+# Mapping quality benchmark (issues 4 and 14): the trike's lap through the mapping pipeline in
+# many worlds (`sws run scenarios/mapping_quality.yaml`: record the lap, `sws map build` with the
+# world's anchors, its self-check, and the map v2 scored on the poles the lap passed). The
+# tuning worlds are lehigh_loop world seeds 1-10, the validation worlds 1001-1010 (never tuned
+# on); second_block and city are reported over the validation seeds. Prints each set's map table
+# (table.md: recall, precision, false positives, mean and max error, self-check, per world) and
+# leaves everything under OUT (default out/bench/mapping). About 1.5 min a world on 2 cores.
+#   bash bench/mapping_quality.sh [OUT]      (SETS="tuning validation second_block city" to narrow)
 set -uo pipefail
 sws=${SWS:-build/bin/sws}
 out=${1:-out/bench/mapping}
-shift || true
-seeds=("$@")
-[ ${#seeds[@]} -gt 0 ] || seeds=(1 2 3 4 5)
+sets=(${SETS:-tuning validation second_block city})
 mkdir -p "$out"
-run() {  # world seed
-  local world="$1" seed="$2" name="${1}_s${2}"
-  # The world is the spec's (its own seed); the run seed drives sensor noise and the rider.
-  "$sws" world generate "worlds/$world.yaml" --out "$out/$name/world" >/dev/null
-  if ! "$sws" sim record --world "worlds/$world.yaml" --robot trike --seed "$seed" --out "$out/$name/trike.swslog" >"$out/$name/record.txt"; then
-    echo "{\"world\":\"$world\",\"seed\":$seed,\"error\":\"recording failed: $(tail -n 1 "$out/$name/record.txt")\"}"
-    return
+for set in "${sets[@]}"; do
+  case "$set" in
+    tuning) args=(--world-seeds 1-10) ;;
+    validation) args=(--world-seeds 1001-1010) ;;
+    second_block|city) args=(--world "$set" --world-seeds 1001-1010) ;;
+    *) echo "mapping_quality: unknown set '$set' (tuning, validation, second_block, city)" >&2; exit 2 ;;
+  esac
+  echo "== $set: sws run scenarios/mapping_quality.yaml ${args[*]}"
+  if "$sws" run scenarios/mapping_quality.yaml "${args[@]}" --out "$out/$set" >"$out/$set.log" 2>&1; then
+    sed -n '1,/^$/p;/^| world seed/,/^$/p' "$out/$set/table.md" | head -n 16
+  else
+    echo "failed: $(tail -n 1 "$out/$set.log")"
   fi
-  "$sws" map build "$out/$name/trike.swslog" --out "$out/$name/map" --anchors "$out/$name/world/anchors.yaml" >"$out/$name/build.txt"
-  for v in v1 v2; do
-    echo "{\"world\":\"$world\",\"seed\":$seed,\"record\":$(tail -n 1 "$out/$name/record.txt"),\"build\":$(tail -n 1 "$out/$name/build.txt"),\"eval\":$("$sws" map eval "$out/$name/map" --truth "$out/$name/world" --map $v | tail -n 1)}"
-  done
-}
-for s in "${seeds[@]}"; do run lehigh_loop "$s"; done
-run second_block 1
+done

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/map_ground_truth.h"
 #include "stack/common/error.h"
 #include "stack/mapping/map_evaluation.h"
 #include "stack/mapping/map_refinement.h"
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
     const io::LogReader log(log_path);
     const TrikeStreams streams;
     const TrikeGeometry geometry = ReadTrikeGeometry(log, streams);
-    const PoseTrack track = GroundTruthPoseTrack(log, streams);
+    const PoseTrack track = sws::scenarios::GroundTruthPoseTrack(log, streams);
     const GroundTruth truth = ReadGroundTruth(world_dir);
     const MapRefinementConfig config;
     RearDetectionStats stats;

@@ -10,6 +10,7 @@
 
 #include "apps/sws/commands.h"
 #include "apps/sws/progress_bar.h"
+#include "scenarios/map_ground_truth.h"
 #include "stack/common/config.h"
 #include "stack/common/error.h"
 #include "stack/io/output_files.h"
@@ -87,10 +88,13 @@ void RunBuild(const BuildOptions& o) {
   std::vector<mapping::ClusterTrace> trace;
   {
     ProgressBar bar("map build", "%");
+    std::optional<mapping::PoseTrack> truth_track;
+    if (config.pose_source == "ground_truth") truth_track = scenarios::GroundTruthPoseTrack(log);
     r = mapping::BuildMap(log, config, anchors, [&](const std::string&, double f) { bar.Update(100 * f, 100); },
-                          o.trace ? &trace : nullptr, annotations);
+                          o.trace ? &trace : nullptr, annotations, truth_track ? &*truth_track : nullptr);
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const scenarios::MapPoseErrors pose_errors = scenarios::ScoreMapPoses(log, r);  // against ground truth, when the log has it
 
   io::Json stages = io::Json::object();
   for (const auto& [k, v] : r.stage_s) stages[k] = RoundTo(v, 1e-3);
@@ -108,14 +112,14 @@ void RunBuild(const BuildOptions& o) {
                       {"trajectory_length_m", RoundTo(r.poses.track.LengthM(), 1e-2)},
                       {"gps_updates", r.poses.gps_updates},
                       {"attitude_updates", r.poses.attitude_updates},
-                      {"pose_rmse_m", RoundTo(r.pose_rmse_m, 1e-4)},
-                      {"pose_max_error_m", RoundTo(r.pose_max_error_m, 1e-4)},
+                      {"pose_rmse_m", RoundTo(pose_errors.rmse_m, 1e-4)},
+                      {"pose_max_error_m", RoundTo(pose_errors.max_m, 1e-4)},
                       {"anchor_fixes", r.anchor_fixes},
                       {"fence_rejected", r.fence_rejected},
-                      {"anchored_pose_rmse_m", RoundTo(r.anchored_pose_rmse_m, 1e-4)},
-                      {"anchored_pose_max_error_m", RoundTo(r.anchored_pose_max_error_m, 1e-4)},
-                      {"refined_pose_rmse_m", RoundTo(r.refined_pose_rmse_m, 1e-4)},
-                      {"refined_pose_max_error_m", RoundTo(r.refined_pose_max_error_m, 1e-4)},
+                      {"anchored_pose_rmse_m", RoundTo(pose_errors.anchored_rmse_m, 1e-4)},
+                      {"anchored_pose_max_error_m", RoundTo(pose_errors.anchored_max_m, 1e-4)},
+                      {"refined_pose_rmse_m", RoundTo(pose_errors.refined_rmse_m, 1e-4)},
+                      {"refined_pose_max_error_m", RoundTo(pose_errors.refined_max_m, 1e-4)},
                       {"landmarks_v1", r.v1.size()},
                       {"landmarks_v2", r.v2.size()},
                       {"refinement", r.refinement},
@@ -159,7 +163,7 @@ void RunBuild(const BuildOptions& o) {
 
   std::printf("map %s -> %s/\n", o.log_file.c_str(), o.out_dir.c_str());
   std::printf("  trajectory %.1f m over %.1f s, pose error vs ground truth %.2f m RMS (max %.2f)\n",
-              r.poses.track.LengthM(), r.log_duration_s, r.pose_rmse_m, r.pose_max_error_m);
+              r.poses.track.LengthM(), r.log_duration_s, pose_errors.rmse_m, pose_errors.max_m);
   std::printf("  %d windows, %d clusters, %zu candidates (edge-rejected %d, wall-rejected %d, stems %d, duplicates %d)\n",
               s.windows, s.clusters, r.candidates.size(), s.edge_rejected, s.wall_rejected, s.stems, s.duplicates);
   std::printf("  landmarks: v1 %zu, v2 %zu (refinement: %s)\n", r.v1.size(), r.v2.size(), r.refinement.c_str());

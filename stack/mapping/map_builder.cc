@@ -35,7 +35,7 @@ PoseTrack RouteTrack(const MapBuildResult& r, const RouteGenerationConfig& confi
 
 MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, const std::vector<Anchor>& anchors,
                         const MapBuildProgress& progress, std::vector<ClusterTrace>* trace,
-                        const RouteAnnotations& annotations) {
+                        const RouteAnnotations& annotations, const PoseTrack* given_poses) {
   const TrikeStreams streams;
   MapBuildResult r;
   r.log_duration_s = log.duration().seconds();
@@ -47,26 +47,10 @@ MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, 
   report("poses", 0.0);
   r.geometry = ReadTrikeGeometry(log, streams);
   r.poses = EstimateTrikePoses(log, r.geometry, config.poses, streams);
-  if (config.pose_source == "ground_truth") r.poses.track = GroundTruthPoseTrack(log, streams);
+  if (given_poses) r.poses.track = *given_poses;
   r.stage_s["poses"] = Since(t0);
 
-  std::vector<msgs::PoseStamped> truth;
-  if (const io::StreamInfo* gt = log.FindStream(streams.ground_truth); gt && gt->count > 0)
-    truth = log.Read<msgs::PoseStamped>(streams.ground_truth);
-  // RMS and max xy error of a pose track against the ground truth; (-1, -1) without one.
-  const auto track_error = [&](const PoseTrack& track) {
-    double sum = 0, worst = 0;
-    int n = 0;
-    for (const msgs::PoseStamped& p : truth) {
-      if (!track.Covers(p.stamp)) continue;
-      const double e = (track.At(p.stamp).state.head<2>() - p.parent_from_child.translation().head<2>()).norm();
-      sum += e * e;
-      worst = std::max(worst, e);
-      ++n;
-    }
-    return n > 0 ? std::pair(std::sqrt(sum / n), worst) : std::pair(-1.0, -1.0);
-  };
-  std::tie(r.pose_rmse_m, r.pose_max_error_m) = track_error(r.poses.track);
+  r.first_track = r.poses.track;
 
   int done = 0;
   for (const std::string& lidar : {streams.lidar_left, streams.lidar_right}) {
@@ -117,7 +101,6 @@ MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, 
       }
     }
     r.poses = std::move(again);
-    std::tie(r.anchored_pose_rmse_m, r.anchored_pose_max_error_m) = track_error(r.poses.track);
     r.v1 = BuildLandmarkMapV1(r.candidates, config.v1, &members);
   }
   r.stage_s["map_v1"] = Since(t0);
@@ -150,18 +133,6 @@ MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, 
     r.quality = AssessMapQuality(evidence, config.quality);
   }
   r.refinement = config.refinement_method;
-  if (!truth.empty() && !r.refined.trajectory.empty()) {
-    double sum = 0, worst = 0;
-    size_t j = 0;
-    for (const RefinedPose& p : r.refined.trajectory) {
-      while (j + 1 < truth.size() && truth[j + 1].stamp <= p.stamp) ++j;
-      const double e = (p.map_from_base.translation() - truth[j].parent_from_child.translation().head<2>()).norm();
-      sum += e * e;
-      worst = std::max(worst, e);
-    }
-    r.refined_pose_rmse_m = std::sqrt(sum / static_cast<double>(r.refined.trajectory.size()));
-    r.refined_pose_max_error_m = worst;
-  }
   r.stage_s["refinement"] = Since(t0);
   report("route", 0.99);
   t0 = Clock::now();

@@ -21,7 +21,8 @@ namespace sws::mapping {
 
 struct MapBuildConfig {
   // "ekf": the trike pose EKF (Eq. 1-8). "ground_truth": the log's ground_truth stream, a
-  // diagnostic that isolates segmentation from pose errors (simulated logs only).
+  // diagnostic that isolates segmentation from pose errors (simulated logs only); read by the
+  // runner (sws map build), which hands BuildMap that track: the stack never reads ground truth.
   std::string pose_source = "ekf";
   TrikePoseEstimationConfig poses;
   LandmarkSegmentationConfig segmentation;
@@ -76,11 +77,7 @@ struct MapBuildResult {
   MapQuality quality;  // the self-check, without ground truth
   std::map<std::string, double> stage_s;  // wall time per stage
   double log_duration_s = 0.0;
-  // Against the log's ground_truth stream when it has one (simulated logs): xy error of the
-  // pose track, RMS and max (m); negative when there is no ground truth.
-  double pose_rmse_m = -1.0, pose_max_error_m = -1.0;
-  double anchored_pose_rmse_m = -1.0, anchored_pose_max_error_m = -1.0;  // after the anchor fixes
-  double refined_pose_rmse_m = -1.0, refined_pose_max_error_m = -1.0;  // of the SLAM's trajectory
+  PoseTrack first_track;  // the poses before the anchor fixes (poses.track is after them)
 };
 
 // progress(stage, fraction 0..1) is called now and then.
@@ -88,8 +85,9 @@ using MapBuildProgress = std::function<void(const std::string& stage, double fra
 
 // trace: when set, receives every cluster of every window with its verdict. annotations: the
 // operator's for the route network (InputError naming one that does not fit the drive).
+// given_poses: a track to build on instead of the pose EKF's (pose_source ground_truth).
 MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, const std::vector<Anchor>& anchors,
                         const MapBuildProgress& progress = {}, std::vector<ClusterTrace>* trace = nullptr,
-                        const RouteAnnotations& annotations = {});
+                        const RouteAnnotations& annotations = {}, const PoseTrack* given_poses = nullptr);
 
 }  // namespace sws::mapping

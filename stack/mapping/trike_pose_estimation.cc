@@ -24,22 +24,6 @@ double Roll(const Eigen::Quaterniond& map_from_body) {
   return std::atan2(r(2, 1), r(2, 2));
 }
 
-PoseTrack GroundTruthPoseTrack(const io::LogReader& log, const TrikeStreams& streams) {
-  if (!log.FindStream(streams.ground_truth))
-    throw InputError(log.path().string() + ": no '" + streams.ground_truth + "' stream (ground truth exists in simulated logs only)");
-  std::vector<PoseSample> samples;
-  for (const msgs::PoseStamped& p : log.Read<msgs::PoseStamped>(streams.ground_truth)) {
-    PoseSample s;
-    s.stamp = p.stamp;
-    const Eigen::Vector2d yaw_pitch = YawPitch(p.parent_from_child.rotation());
-    s.state << p.parent_from_child.translation(), yaw_pitch(0), yaw_pitch(1);
-    s.covariance = TrikePoseEkf::Covariance::Identity() * 1e-6;
-    s.roll_rad = Roll(p.parent_from_child.rotation());
-    samples.push_back(s);
-  }
-  return PoseTrack(std::move(samples));
-}
-
 TrikePoseEstimate EstimateTrikePoses(const io::LogReader& log, const TrikeGeometry& geometry,
                                      const TrikePoseEstimationConfig& config, const TrikeStreams& streams,
                                      std::vector<PositionFix> fixes) {

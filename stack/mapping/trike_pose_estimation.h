@@ -65,9 +65,6 @@ TrikePoseEstimate EstimateTrikePoses(const io::LogReader& log, const TrikeGeomet
                                      std::vector<PositionFix> fixes = {});
 
 // Yaw and pitch (beta > 0 nose up) of the body x axis under `map_from_body`.
-// The log's ground_truth stream as a pose track (simulated logs; a diagnostic). Throws
-// InputError when the log has none.
-PoseTrack GroundTruthPoseTrack(const io::LogReader& log, const TrikeStreams& streams = {});
 
 Eigen::Vector2d YawPitch(const Eigen::Quaterniond& map_from_body);
 // Roll about the body x axis (REP-103: positive rolls the left side up), Z-Y-X convention.
