@@ -5,7 +5,7 @@ sws_library(scenarios_record
 
 # Localization runs on chair logs (sws localize).
 sws_library(scenarios_localize
-  SOURCES localize_run.cc sensor_faults.cc range_bearing_calibration.cc map_ground_truth.cc
+  SOURCES localize_run.cc localization_score.cc sensor_faults.cc range_bearing_calibration.cc map_ground_truth.cc
   DEPS stack_localization stack_perception stack_perception_2d stack_mapping stack_log worlds fmt::fmt nlohmann_json::nlohmann_json)
 
 # Scenario files and their runs (sws run).

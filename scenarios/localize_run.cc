@@ -8,6 +8,7 @@
 #include <deque>
 #include <optional>
 
+#include "scenarios/localization_score.h"
 #include "stack/common/angle.h"
 #include "stack/common/config.h"
 #include "stack/common/error.h"
@@ -401,88 +402,15 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
     return r;
   }
 
-  // Metrics (docs/localization.md), against the true pose at each update.
-  std::vector<Rigid2d> true_pose;
-  for (const LocalizedPose& p : r.trajectory) true_pose.push_back(truth.At(p.stamp));
-  std::vector<double> errors, heading;
-  // A failure: the error above failure_error_m for failure_s (the ground truth decides). The lost
-  // flag is scored against it: failures it flagged, and time it was up on an accurate pose.
-  int lost_events = 0, failures = 0, failures_flagged = 0;
-  double lost_s = 0.0, lost_accurate_s = 0.0;
-  bool was_lost = false, was_bad = false, in_failure = false, flagged = false, counted = false;
-  Time bad_since;
-  for (size_t k = 0; k < r.trajectory.size(); ++k) {
-    const LocalizedPose& p = r.trajectory[k];
-    const Rigid2d& t = true_pose[k];
-    const double e = (p.map_from_base.translation() - t.translation()).norm();
-    errors.push_back(e);
-    heading.push_back(WrapAngle(p.map_from_base.rotation() - t.rotation()));
-    lost_events += p.health.lost && !was_lost;
-    was_lost = p.health.lost;
-    const double dt = k > 0 ? (p.stamp - r.trajectory[k - 1].stamp).seconds() : 0.0;
-    const bool bad = e > o.config.failure_error_m;
-    if (p.health.lost) lost_s += dt, lost_accurate_s += bad ? 0.0 : dt;
-    if (bad && !was_bad) bad_since = p.stamp, flagged = false, counted = false;
-    flagged = flagged || (bad && p.health.lost);
-    if (!bad) in_failure = false;
-    if (bad && !in_failure && (p.stamp - bad_since).seconds() >= o.config.failure_s) {
-      ++failures;
-      in_failure = true;
-    }
-    if (in_failure && flagged && !counted) ++failures_flagged, counted = true;
-    was_bad = bad;
-  }
-  // The 1D error at reference landmarks (paper section 6.2, Fig. 16): beside a pole the chair
-  // passes within the segmentation range, at its closest approach, the distance from the
-  // localized pose to the map's landmark minus the true distance to the true pole. Like the
-  // paper's tape measure this is relative to the map, so an error the map shares with the
-  // chair's pose cancels. The poles are the world's (the landmarks of the whole map when the log
-  // has no world), each paired with the nearest map landmark within match_radius_m; up to
-  // reference_landmarks of them, spread along the run.
-  std::vector<Eigen::Vector2d> poles = TruePoles(log);
-  if (poles.empty())
-    for (const localization::MapLandmark& l : reference) poles.push_back(l.mean.head<2>());
-  const localization::LandmarkGrid reference_grid(reference);
-  struct Passing {
-    Time t;
-    double error;
-  };
-  // Each pole's closest approach, looking only at the poles in range of each true pose.
-  std::vector<localization::MapLandmark> pole_points(poles.size());
-  for (size_t i = 0; i < poles.size(); ++i) pole_points[i].mean << poles[i], 0.0;
-  const localization::LandmarkGrid pole_grid(std::move(pole_points));
-  std::vector<double> closest(poles.size(), 1e300);
-  std::vector<size_t> closest_at(poles.size(), 0);
-  std::vector<int> near;
-  for (size_t k = 0; k < true_pose.size(); ++k) {
-    near.clear();
-    pole_grid.Query(true_pose[k].translation(), o.config.segmentation.max_range_m, &near);
-    for (int i : near) {
-      const double d = (true_pose[k].translation() - pole_grid[static_cast<size_t>(i)].mean.head<2>()).norm();
-      if (d < closest[static_cast<size_t>(i)]) closest[static_cast<size_t>(i)] = d, closest_at[static_cast<size_t>(i)] = k;
-    }
-  }
-  std::vector<Passing> passings;
-  for (size_t i = 0; i < pole_grid.size(); ++i) {
-    if (closest[i] > o.config.segmentation.max_range_m) continue;
-    const Eigen::Vector2d pole = pole_grid[i].mean.head<2>();
-    near.clear();
-    reference_grid.Query(pole, o.config.reference_match_radius_m, &near);
-    int mapped = -1;
-    for (int j : near)
-      if (mapped < 0 || (reference_grid[static_cast<size_t>(j)].mean.head<2>() - pole).norm() <
-                            (reference_grid[static_cast<size_t>(mapped)].mean.head<2>() - pole).norm())
-        mapped = j;
-    if (mapped < 0) continue;  // not in the map
-    const size_t at = closest_at[i];
-    const double estimated =
-        (r.trajectory[at].map_from_base.translation() - reference_grid[static_cast<size_t>(mapped)].mean.head<2>()).norm();
-    passings.push_back({r.trajectory[at].stamp, std::abs(estimated - closest[i])});
-  }
-  std::sort(passings.begin(), passings.end(), [](const Passing& a, const Passing& b) { return a.t < b.t; });
-  std::vector<double> one_d;
-  const size_t wanted = std::min(passings.size(), static_cast<size_t>(o.config.reference_landmarks));
-  for (size_t i = 0; i < wanted; ++i) one_d.push_back(passings[i * passings.size() / wanted].error);
+  // Scores (docs/localization.md), against the true pose at each update and the true poles (the
+  // world's; the map's own landmarks when the log has no world).
+  std::vector<Eigen::Vector2d> true_poles = TruePoles(log);
+  if (true_poles.empty())
+    for (const localization::MapLandmark& l : reference) true_poles.push_back(l.mean.head<2>());
+  const TrajectoryScore score = ScoreTrajectory(r.trajectory, truth, true_poles, reference, o.config);
+  const std::vector<double>& errors = score.errors;
+  const std::vector<double>& heading = score.heading;
+  const std::vector<double>& one_d = score.one_d_errors_m;
   r.one_d_errors_m = one_d;
 
   r.metrics = {{"rmse_m", RootMeanSquare(errors)},
@@ -494,12 +422,12 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
                {"p95_error_m", Quantile(errors, 0.95)},
                {"max_error_m", *std::max_element(errors.begin(), errors.end())},
                {"heading_rmse_rad", RootMeanSquare(heading)},
-               {"lost_events", lost_events},
+               {"lost_events", score.lost_events},
                {"recoveries", r.trajectory.back().health.recoveries},
-               {"localization_failures", failures},
-               {"failures_flagged_lost", failures_flagged},
-               {"lost_s", lost_s},
-               {"lost_while_accurate_s", lost_accurate_s},
+               {"localization_failures", score.failures},
+               {"failures_flagged_lost", score.failures_flagged},
+               {"lost_s", score.lost_s},
+               {"lost_while_accurate_s", score.lost_while_accurate_s},
                {"update_ms_mean", update_ms_mean},
                {"update_ms_p99", Quantile(update_ms, 0.99)},
                {"updates", update_ms.size()},
