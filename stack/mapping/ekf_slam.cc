@@ -206,6 +206,20 @@ void EkfSlam::AddFromObservation(const Observation& z, const Noise& noise, const
 EkfSlamUpdateStats EkfSlam::Update(const std::vector<Observation>& observations, const Rigid2d& base_from_sensor) {
   EkfSlamUpdateStats stats;
   ++updates_;
+  Association a = Associate(observations, base_from_sensor);
+  // The outcomes (1)-(3) of each observation, then (2) as one batched update, then (3) for the
+  // moved v1 landmarks without an anchor, then the candidates of the prior-free ones.
+  std::vector<std::pair<int, int>> batch;  // (observation, M_v2 landmark index)
+  std::vector<int> moved_from_observation;  // observations that initialise their M_v1 landmark
+  std::vector<int> unmatched;
+  SortOutcomes(a, &batch, &moved_from_observation, &unmatched, &stats);
+  if (!batch.empty()) BatchUpdate(observations, a.noise, batch, base_from_sensor);
+  InitialiseMovedLandmarks(observations, a, moved_from_observation, base_from_sensor);
+  UpdateCandidates(observations, a.noise, unmatched, base_from_sensor, &stats);
+  return stats;
+}
+
+EkfSlam::Association EkfSlam::Associate(const std::vector<Observation>& observations, const Rigid2d& base_from_sensor) const {
   const int m = static_cast<int>(observations.size());
   const int n = LandmarkCount();
   const Eigen::Vector3d pose = mu_.head<3>();
@@ -215,10 +229,15 @@ EkfSlamUpdateStats EkfSlam::Update(const std::vector<Observation>& observations,
   const double sigma_heading = std::sqrt(pxx(2, 2));
   const double gate_max = std::max(config_.association_gate, config_.new_landmark_gate);
 
-  std::vector<Noise> noise(m);
+  Association result;
+  std::vector<Noise>& noise = result.noise;
+  std::vector<bool>& usable = result.usable;
+  std::vector<double>& min_d2 = result.min_d2;
+  noise.resize(static_cast<size_t>(m));
+  usable.assign(static_cast<size_t>(m), false);
+  min_d2.assign(static_cast<size_t>(m), std::numeric_limits<double>::infinity());
   std::vector<Eigen::Vector2d> projected(m);
   std::vector<double> search_base(m);
-  std::vector<bool> usable(m, false);
   for (int i = 0; i < m; ++i) {
     const Observation& z = observations[i];
     SWS_CHECK(std::isfinite(z.range_m) && std::isfinite(z.bearing_rad) && std::isfinite(z.signature_m),
@@ -233,7 +252,6 @@ EkfSlamUpdateStats EkfSlam::Update(const std::vector<Observation>& observations,
 
   // MLC: every gated pair's cost is its negative log-likelihood, d^2 + ln det S.
   std::vector<Pair> pairs;
-  std::vector<double> min_d2(m, std::numeric_limits<double>::infinity());
   const auto consider = [&](int i, int target, const Eigen::Vector3d& landmark, const Eigen::Matrix3d& pmm,
                             const Eigen::Matrix3d& pxm) {
     const Observation& z = observations[i];
@@ -296,8 +314,10 @@ EkfSlamUpdateStats EkfSlam::Update(const std::vector<Observation>& observations,
 
   // Mutual exclusion: the cheapest pairs first; an observation or landmark is taken once.
   std::sort(pairs.begin(), pairs.end());
-  std::vector<int> assigned(m, 0);  // 0: none; target + 1 for M_v2 ... encoded below
-  std::vector<bool> has_assignment(m, false);
+  std::vector<int>& assigned = result.assigned;
+  std::vector<bool>& has_assignment = result.has_assignment;
+  assigned.assign(static_cast<size_t>(m), 0);
+  has_assignment.assign(static_cast<size_t>(m), false);
   std::set<int> taken;
   for (const Pair& pair : pairs) {
     if (has_assignment[pair.observation] || taken.count(pair.target)) continue;
@@ -306,37 +326,40 @@ EkfSlamUpdateStats EkfSlam::Update(const std::vector<Observation>& observations,
     taken.insert(pair.target);
   }
 
+  return result;
+}
+
+void EkfSlam::SortOutcomes(const Association& a, std::vector<std::pair<int, int>>* batch, std::vector<int>* moved_from_observation,
+                           std::vector<int>* unmatched, EkfSlamUpdateStats* stats) {
+  const int m = static_cast<int>(a.assigned.size());
   // (3) with an anchor: the landmark enters at the anchor's position and the observation then
   // updates the filter like any other (the known correspondence that closes loops).
-  std::vector<std::pair<int, int>> batch;  // (observation, M_v2 landmark index)
-  std::vector<int> moved_from_observation;  // observations that initialise their M_v1 landmark
-  std::vector<int> unmatched;
   for (int i = 0; i < m; ++i) {
-    if (!has_assignment[i]) {
-      if (usable[i] && config_.add_unmatched && min_d2[i] > config_.new_landmark_gate) {
-        unmatched.push_back(i);
+    if (!a.has_assignment[i]) {
+      if (a.usable[i] && config_.add_unmatched && a.min_d2[i] > config_.new_landmark_gate) {
+        unmatched->push_back(i);
       } else {
-        ++stats.discarded;  // (1)
+        ++stats->discarded;  // (1)
       }
       continue;
     }
-    const int target = assigned[i];
+    const int target = a.assigned[i];
     if (target >= 0) {
-      batch.push_back({i, target});  // (2)
-      ++stats.updated;
+      batch->push_back({i, target});  // (2)
+      ++stats->updated;
       continue;
     }
     PriorLandmark& prior = prior_[-1 - target];
     prior.moved = true;
-    ++stats.moved_from_prior;
+    ++stats->moved_from_prior;
     if (prior.anchor >= 0) {
       const Anchor& anchor = anchors_[prior.anchor];
       const double ss = prior.landmark.signature_sigma_m;
       AddAt(anchor.position_m, Eigen::Matrix2d::Identity() * anchor.sigma_m * anchor.sigma_m, prior.landmark.signature_m,
             ss * ss);
       landmarks_.push_back({prior.landmark.id, 0, {prior.landmark.id, anchor.name}});
-      batch.push_back({i, LandmarkCount() - 1});
-      ++stats.anchored;
+      batch->push_back({i, LandmarkCount() - 1});
+      ++stats->anchored;
     } else if (config_.moved_keeps_prior) {
       // The v1 landmark enters with its own mean and covariance (Eq. 13), in the filter's frame,
       // and the observation updates it: v1's GPS-registered positions keep the filter anchored
@@ -346,66 +369,75 @@ EkfSlamUpdateStats EkfSlam::Update(const std::vector<Observation>& observations,
       AddAt(state_from_prior_ * prior.landmark.position_m, rotation * prior.landmark.covariance_m2 * rotation.transpose(),
             prior.landmark.signature_m, ss * ss);
       landmarks_.push_back({prior.landmark.id, 0, {prior.landmark.id, ""}});
-      batch.push_back({i, LandmarkCount() - 1});
+      batch->push_back({i, LandmarkCount() - 1});
     } else {
-      moved_from_observation.push_back(i);
+      moved_from_observation->push_back(i);
     }
   }
 
+}
+
+void EkfSlam::BatchUpdate(const std::vector<Observation>& observations, const std::vector<Noise>& noise,
+                          const std::vector<std::pair<int, int>>& batch, const Rigid2d& base_from_sensor) {
+  const Eigen::Vector3d pose = mu_.head<3>();
   // (2): one batched EKF update over every associated observation.
-  if (!batch.empty()) {
-    const int k = 3 * static_cast<int>(batch.size());
-    const int t = 3 + k;  // touched state columns: the pose and each landmark's (x, y, s)
-    std::vector<int> columns = {0, 1, 2};
-    for (const auto& [i, j] : batch) {
-      for (int c = 0; c < 3; ++c) columns.push_back(3 + 3 * j + c);
-    }
-    Eigen::MatrixXd c_full(dim_, t);
-    for (int c = 0; c < t; ++c) FullColumn(columns[c], c_full.col(c));
-    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(k, t);
-    Eigen::VectorXd nu(k);
-    Eigen::VectorXd r_diag(k);
-    for (int b = 0; b < static_cast<int>(batch.size()); ++b) {
-      const auto [i, j] = batch[b];
-      const Observation& z = observations[i];
-      Eigen::Matrix<double, 2, 3> hx;
-      Eigen::Matrix2d hm;
-      const Eigen::Vector3d landmark = mu_.segment<3>(3 + 3 * j);
-      const Eigen::Vector2d zhat = Measure(pose, landmark.head<2>(), base_from_sensor, &hx, &hm);
-      h.block<2, 3>(3 * b, 0) = hx;
-      h.block<2, 2>(3 * b, 3 + 3 * b) = hm;
-      h(3 * b + 2, 3 + 3 * b + 2) = 1.0;
-      nu.segment<3>(3 * b) << z.range_m - zhat(0), AngleDifference(z.bearing_rad, zhat(1)), z.signature_m - landmark(2);
-      r_diag.segment<3>(3 * b) << noise[i].range2, noise[i].bearing2, noise[i].signature2;
-      ++landmarks_[j].observations;
-    }
-    Eigen::MatrixXd p_tt(t, t);
-    for (int c = 0; c < t; ++c) p_tt.row(c) = c_full.row(columns[c]);
-    Eigen::MatrixXd s = h * p_tt * h.transpose();
-    s.diagonal() += r_diag;
-    const Eigen::MatrixXd pht = c_full * h.transpose();  // P H^T, dim x k
-    const Eigen::LLT<Eigen::MatrixXd> llt(s);
-    SWS_CHECK(llt.info() == Eigen::Success, "EkfSlam::Update: innovation covariance is not positive definite");
-    mu_.head(dim_) += pht * llt.solve(nu);
-    mu_(2) = WrapAngle(mu_(2));
-    // P -= (P H^T) S^-1 (P H^T)^T as a symmetric rank-k update on the lower triangle: with
-    // S = L L^T, W = L^-1 (P H^T)^T and P -= W^T W.
-    const Eigen::MatrixXd w = llt.matrixL().solve(pht.transpose());
-    p_.topLeftCorner(dim_, dim_).selfadjointView<Eigen::Lower>().rankUpdate(w.transpose(), -1.0);
+  const int k = 3 * static_cast<int>(batch.size());
+  const int t = 3 + k;  // touched state columns: the pose and each landmark's (x, y, s)
+  std::vector<int> columns = {0, 1, 2};
+  for (const auto& [i, j] : batch) {
+    for (int c = 0; c < 3; ++c) columns.push_back(3 + 3 * j + c);
   }
+  Eigen::MatrixXd c_full(dim_, t);
+  for (int c = 0; c < t; ++c) FullColumn(columns[c], c_full.col(c));
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(k, t);
+  Eigen::VectorXd nu(k);
+  Eigen::VectorXd r_diag(k);
+  for (int b = 0; b < static_cast<int>(batch.size()); ++b) {
+    const auto [i, j] = batch[b];
+    const Observation& z = observations[i];
+    Eigen::Matrix<double, 2, 3> hx;
+    Eigen::Matrix2d hm;
+    const Eigen::Vector3d landmark = mu_.segment<3>(3 + 3 * j);
+    const Eigen::Vector2d zhat = Measure(pose, landmark.head<2>(), base_from_sensor, &hx, &hm);
+    h.block<2, 3>(3 * b, 0) = hx;
+    h.block<2, 2>(3 * b, 3 + 3 * b) = hm;
+    h(3 * b + 2, 3 + 3 * b + 2) = 1.0;
+    nu.segment<3>(3 * b) << z.range_m - zhat(0), AngleDifference(z.bearing_rad, zhat(1)), z.signature_m - landmark(2);
+    r_diag.segment<3>(3 * b) << noise[i].range2, noise[i].bearing2, noise[i].signature2;
+    ++landmarks_[j].observations;
+  }
+  Eigen::MatrixXd p_tt(t, t);
+  for (int c = 0; c < t; ++c) p_tt.row(c) = c_full.row(columns[c]);
+  Eigen::MatrixXd s = h * p_tt * h.transpose();
+  s.diagonal() += r_diag;
+  const Eigen::MatrixXd pht = c_full * h.transpose();  // P H^T, dim x k
+  const Eigen::LLT<Eigen::MatrixXd> llt(s);
+  SWS_CHECK(llt.info() == Eigen::Success, "EkfSlam::Update: innovation covariance is not positive definite");
+  mu_.head(dim_) += pht * llt.solve(nu);
+  mu_(2) = WrapAngle(mu_(2));
+  // P -= (P H^T) S^-1 (P H^T)^T as a symmetric rank-k update on the lower triangle: with
+  // S = L L^T, W = L^-1 (P H^T)^T and P -= W^T W.
+  const Eigen::MatrixXd w = llt.matrixL().solve(pht.transpose());
+  p_.topLeftCorner(dim_, dim_).selfadjointView<Eigen::Lower>().rankUpdate(w.transpose(), -1.0);
+}
 
+void EkfSlam::InitialiseMovedLandmarks(const std::vector<Observation>& observations, const Association& a,
+                                       const std::vector<int>& moved_from_observation, const Rigid2d& base_from_sensor) {
   // (3) without an anchor: initialised from the observation at the updated pose; its signature
   // fuses the prior's with the observation's.
   for (int i : moved_from_observation) {
-    const PriorLandmark& prior = prior_[-1 - assigned[i]];
-    AddFromObservation(observations[i], noise[i], base_from_sensor);
+    const PriorLandmark& prior = prior_[-1 - a.assigned[i]];
+    AddFromObservation(observations[i], a.noise[i], base_from_sensor);
     const int r = dim_ - 1;
-    const double v1 = prior.landmark.signature_sigma_m * prior.landmark.signature_sigma_m, vz = noise[i].signature2;
+    const double v1 = prior.landmark.signature_sigma_m * prior.landmark.signature_sigma_m, vz = a.noise[i].signature2;
     mu_(r) = (prior.landmark.signature_m * vz + observations[i].signature_m * v1) / (v1 + vz);
     p_(r, r) = v1 * vz / (v1 + vz);
     landmarks_.push_back({prior.landmark.id, 1, {prior.landmark.id, ""}});
   }
+}
 
+void EkfSlam::UpdateCandidates(const std::vector<Observation>& observations, const std::vector<Noise>& noise,
+                               const std::vector<int>& unmatched, const Rigid2d& base_from_sensor, EkfSlamUpdateStats* stats) {
   // Prior-free: candidates, matched by map-frame distance at the updated pose.
   if (!unmatched.empty()) {
     const Rigid2d map_from_sensor_now = Pose() * base_from_sensor;
@@ -440,9 +472,9 @@ EkfSlamUpdateStats EkfSlam::Update(const std::vector<Observation>& observations,
         AddFromObservation(z, noise[i], base_from_sensor);
         landmarks_.push_back({next_id_++, candidate.sightings, {}});
         candidate.sightings = -1;  // promoted: removed below
-        ++stats.added;
+        ++stats->added;
       } else {
-        ++stats.candidate;
+        ++stats->candidate;
       }
     }
   }
@@ -450,7 +482,6 @@ EkfSlamUpdateStats EkfSlam::Update(const std::vector<Observation>& observations,
     return c.sightings < 0 || travel_m_ - c.last_seen_travel_m > config_.candidate_max_travel_m ||
            updates_ - c.last_seen_update > config_.candidate_max_missed_updates;
   });
-  return stats;
 }
 
 Rigid2d EkfSlam::Pose() const { return Rigid2d(mu_.head<2>(), mu_(2)); }

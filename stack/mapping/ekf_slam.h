@@ -167,6 +167,31 @@ class EkfSlam {
   };
 
   Noise NoiseOf(const Observation& z) const;
+  // Update's steps. Association: each observation's noise, whether it is in range, its smallest
+  // squared Mahalanobis distance to any landmark, and the landmark it was given (MLC with mutual
+  // exclusion over M_v2 and the unmoved M_v1; target >= 0 an M_v2 index, -1 - k the M_v1 one).
+  struct Association {
+    std::vector<Noise> noise;
+    std::vector<bool> usable;
+    std::vector<double> min_d2;
+    std::vector<int> assigned;
+    std::vector<bool> has_assignment;
+  };
+  Association Associate(const std::vector<Observation>& observations, const Rigid2d& base_from_sensor) const;
+  // Outcomes (1)-(3) per observation: discarded, (2) into the batch, (3) moved v1 landmarks
+  // (entering at their anchor, with their own covariance, or from the observation later), or
+  // unmatched for the candidates.
+  void SortOutcomes(const Association& a, std::vector<std::pair<int, int>>* batch, std::vector<int>* moved_from_observation,
+                    std::vector<int>* unmatched, EkfSlamUpdateStats* stats);
+  // (2): one EKF update over every (observation, M_v2 landmark) of the batch.
+  void BatchUpdate(const std::vector<Observation>& observations, const std::vector<Noise>& noise,
+                   const std::vector<std::pair<int, int>>& batch, const Rigid2d& base_from_sensor);
+  // (3) without an anchor: the v1 landmarks that enter from their observation at the updated pose.
+  void InitialiseMovedLandmarks(const std::vector<Observation>& observations, const Association& a,
+                                const std::vector<int>& moved_from_observation, const Rigid2d& base_from_sensor);
+  // Prior-free: the unmatched observations matched to candidates, promoted after enough sightings.
+  void UpdateCandidates(const std::vector<Observation>& observations, const std::vector<Noise>& noise,
+                        const std::vector<int>& unmatched, const Rigid2d& base_from_sensor, EkfSlamUpdateStats* stats);
   // Grows the storage of mu_ and P_ to hold `dim` states.
   void Reserve(int dim);
   // Adds a landmark from an observation at the current pose (inverse measurement model with its
