@@ -94,7 +94,7 @@ void RunChairLog(const io::LogReader& log, const LocalizeOptions& o, SensorFault
     update(z, odom.At(now).inverse() * odom.At(sweep.stamp), now);
   };
   const Time start = log.start_time(), end = log.end_time();
-  io::LogCursor cursor = log.Merge({"wheel_ticks", "imu", "servo", "lidar_nodding"});
+  io::LogCursor cursor = log.Merge({"imu", "wheel_ticks", "servo", "lidar_nodding"});
   int64_t count = 0;
   while (std::optional<io::LogRecord> rec = cursor.Next()) {
     if (auto* imu = std::get_if<msgs::Imu>(&rec->message)) {

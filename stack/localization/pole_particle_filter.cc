@@ -74,6 +74,35 @@ int PoleParticleFilter::Associate(const Particle& p, const Rigid2d& sensor, cons
   return best;
 }
 
+int PoleParticleFilter::AssociateWithMotion(const Particle& particle, const Rigid2d& base_from_sensor, const PoleMeasurement& z,
+                                            const std::vector<int>& candidates, PoleLikelihood* best_like,
+                                            PredictedPole* best_prediction) const {
+  // As Associate, with the carried motion covariance in each innovation covariance: after a
+  // stretch without a fix the particles have not spread, the covariance has.
+  const Eigen::Vector3d mean(particle.pose.translation().x(), particle.pose.translation().y(), particle.pose.rotation());
+  const Eigen::Matrix3d cov = MotionCovariance(particle.heading_at_correction);
+  const Rigid2d sensor = particle.pose * base_from_sensor;
+  int best = -1;
+  const double h = 1e-6;
+  for (int j : candidates) {
+    const LandmarkState s = StateOf(particle, j);
+    const PredictedPole predicted = PredictPole(sensor, s.mean);
+    const auto predict = [&](const Eigen::Vector3d& x) { return PredictPole(Rigid2d(x.head<2>(), x(2)) * base_from_sensor, s.mean).z; };
+    Eigen::Matrix3d hx;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d e = Eigen::Vector3d::Unit(k) * h;
+      hx.col(k) = Innovation(predict(mean + e), predict(mean - e)) / (2 * h);
+    }
+    const PoleLikelihood like = PoleWeight(z, predicted, s.covariance, q_ + hx * cov * hx.transpose());
+    if (like.mahalanobis2 <= config_.association_gate_chi2 && (best < 0 || like.weight > best_like->weight)) {
+      best = j;
+      *best_like = like;
+      *best_prediction = predicted;
+    }
+  }
+  return best;
+}
+
 PoleParticleFilter::LandmarkState PoleParticleFilter::Refined(const LandmarkState& s, const PoleMeasurement& z,
                                                               const PredictedPole& prediction, const PoleLikelihood& like) {
   const Eigen::Matrix3d gain = s.covariance * prediction.h.transpose() * like.innovation_covariance.inverse();
@@ -133,7 +162,8 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
         best_prediction = PredictPole(sensor, s.mean);
         best_like = PoleWeight(*z, best_prediction, s.covariance, q_);
       } else {
-        best = Associate(p, sensor, *z, nearby_, &best_like, &best_prediction);
+        best = observations_proposal_ ? AssociateWithMotion(p, base_from_sensor, *z, nearby_, &best_like, &best_prediction)
+                                      : Associate(p, sensor, *z, nearby_, &best_like, &best_prediction);
       }
       associations[k][i] = best;
       if (best < 0) {

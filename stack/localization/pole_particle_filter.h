@@ -217,6 +217,9 @@ class PoleParticleFilter {
   // if one passes the gate (-1: none), with its likelihood and prediction.
   int Associate(const Particle& particle, const Rigid2d& sensor, const PoleMeasurement& z, const std::vector<int>& candidates,
                 PoleLikelihood* like, PredictedPole* prediction) const;
+  // Associate for the observations proposal: the carried motion covariance widens each candidate's gate.
+  int AssociateWithMotion(const Particle& particle, const Rigid2d& base_from_sensor, const PoleMeasurement& z,
+                          const std::vector<int>& candidates, PoleLikelihood* like, PredictedPole* prediction) const;
   void Resample();
   // Tests the re-anchoring hypotheses the near misses give; if one passes, redraws the least
   // likely particles around it and returns true.
