@@ -42,18 +42,8 @@ int EkfLocalization::Update(const std::vector<PoleMeasurement>& observations, co
     const auto it = landmark_ids[i] >= 0 ? landmarks_.find(landmark_ids[i]) : landmarks_.end();
     if (it == landmarks_.end()) continue;
     const Eigen::Vector3d landmark(it->second.x(), it->second.y(), 0.0);
-    const auto predict = [&](const Eigen::Vector3d& x) {
-      return PredictPole(AsPose(x) * base_from_sensor, landmark).z.head<2>().eval();
-    };
-    const Eigen::Vector2d z_hat = predict(mean_);
-    Eigen::Matrix<double, 2, 3> hx;  // d z / d pose
-    const double h = 1e-6;
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d e = Eigen::Vector3d::Unit(k) * h;
-      Eigen::Vector2d d = predict(mean_ + e) - predict(mean_ - e);
-      d(1) = WrapAngle(d(1));
-      hx.col(k) = d / (2 * h);
-    }
+    const Eigen::Vector2d z_hat = PredictPole(pose() * base_from_sensor, landmark).z.head<2>();
+    const Eigen::Matrix<double, 2, 3> hx = PoleJacobianInPose(pose(), base_from_sensor, landmark).topRows<2>();  // d z / d pose
     const Eigen::Matrix2d s = hx * covariance_ * hx.transpose() + q_;
     const Eigen::Matrix<double, 3, 2> gain = covariance_ * hx.transpose() * s.inverse();
     const Eigen::Vector2d innovation(observations[i](0) - z_hat(0), WrapAngle(observations[i](1) - z_hat(1)));

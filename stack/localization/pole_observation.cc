@@ -36,4 +36,16 @@ PoleLikelihood PoleWeight(const PoleMeasurement& z, const PredictedPole& predict
   return out;
 }
 
+Eigen::Matrix3d PoleJacobianInPose(const Rigid2d& map_from_base, const Rigid2d& base_from_sensor, const Eigen::Vector3d& landmark) {
+  const Eigen::Vector3d at(map_from_base.translation().x(), map_from_base.translation().y(), map_from_base.rotation());
+  const auto predict = [&](const Eigen::Vector3d& x) { return PredictPole(Rigid2d(x.head<2>(), x(2)) * base_from_sensor, landmark).z; };
+  const double h = 1e-6;
+  Eigen::Matrix3d jacobian;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d e = Eigen::Vector3d::Unit(k) * h;
+    jacobian.col(k) = Innovation(predict(at + e), predict(at - e)) / (2 * h);
+  }
+  return jacobian;
+}
+
 }  // namespace sws::localization

@@ -22,6 +22,10 @@ struct PredictedPole {
 // map_from_sensor: the sensor's planar pose; landmark: [x, y, s].
 PredictedPole PredictPole(const Rigid2d& map_from_sensor, const Eigen::Vector3d& landmark);
 
+// d z / d [x, y, theta] of the base's pose map_from_base, for a sensor at base_from_sensor, by
+// central differences (the filters' pose updates and their gates).
+Eigen::Matrix3d PoleJacobianInPose(const Rigid2d& map_from_base, const Rigid2d& base_from_sensor, const Eigen::Vector3d& landmark);
+
 // z - z_hat with the bearing wrapped.
 PoleMeasurement Innovation(const PoleMeasurement& z, const PoleMeasurement& z_hat);
 

@@ -79,20 +79,13 @@ int PoleParticleFilter::AssociateWithMotion(const Particle& particle, const Rigi
                                             PredictedPole* best_prediction) const {
   // As Associate, with the carried motion covariance in each innovation covariance: after a
   // stretch without a fix the particles have not spread, the covariance has.
-  const Eigen::Vector3d mean(particle.pose.translation().x(), particle.pose.translation().y(), particle.pose.rotation());
   const Eigen::Matrix3d cov = MotionCovariance(particle.heading_at_correction);
   const Rigid2d sensor = particle.pose * base_from_sensor;
   int best = -1;
-  const double h = 1e-6;
   for (int j : candidates) {
     const LandmarkState s = StateOf(particle, j);
     const PredictedPole predicted = PredictPole(sensor, s.mean);
-    const auto predict = [&](const Eigen::Vector3d& x) { return PredictPole(Rigid2d(x.head<2>(), x(2)) * base_from_sensor, s.mean).z; };
-    Eigen::Matrix3d hx;
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d e = Eigen::Vector3d::Unit(k) * h;
-      hx.col(k) = Innovation(predict(mean + e), predict(mean - e)) / (2 * h);
-    }
+    const Eigen::Matrix3d hx = PoleJacobianInPose(particle.pose, base_from_sensor, s.mean);
     const PoleLikelihood like = PoleWeight(z, predicted, s.covariance, q_ + hx * cov * hx.transpose());
     if (like.mahalanobis2 <= config_.association_gate_chi2 && (best < 0 || like.weight > best_like->weight)) {
       best = j;
@@ -312,16 +305,11 @@ double PoleParticleFilter::DrawFromObservations(Particle& p, const Rigid2d& base
   Eigen::Vector3d mean(p.pose.translation().x(), p.pose.translation().y(), p.pose.rotation());
   Eigen::Matrix3d cov = MotionCovariance(p.heading_at_correction);
   double log_likelihood = 0.0;
-  const double h = 1e-6;
   for (size_t i = 0; i < z.size(); ++i) {
     const LandmarkState s = StateOf(p, landmarks[i]);
-    const auto predict = [&](const Eigen::Vector3d& x) { return PredictPole(Rigid2d(x.head<2>(), x(2)) * base_from_sensor, s.mean); };
-    const PredictedPole predicted = predict(mean);
-    Eigen::Matrix3d hx;  // d z / d pose, by central differences
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d e = Eigen::Vector3d::Unit(k) * h;
-      hx.col(k) = Innovation(predict(mean + e).z, predict(mean - e).z) / (2 * h);
-    }
+    const Rigid2d pose(mean.head<2>(), mean(2));
+    const PredictedPole predicted = PredictPole(pose * base_from_sensor, s.mean);
+    const Eigen::Matrix3d hx = PoleJacobianInPose(pose, base_from_sensor, s.mean);
     const Eigen::Matrix3d innovation_cov = hx * cov * hx.transpose() + predicted.h * s.covariance * predicted.h.transpose() + q_;
     const Eigen::Matrix3d inverse = innovation_cov.inverse();
     const Eigen::Vector3d nu = Innovation(*z[i], predicted.z);
