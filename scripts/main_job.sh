@@ -27,7 +27,7 @@ World files:   $out/lehigh_loop/  (world.xml for MuJoCo, landmarks.geojson and r
 Pictures:      $out/lehigh_loop_top.png  (map: poles by type, route, stops, destinations)
                $out/lehigh_loop_street.png  (street view from the loop)
 Dropout:       $out/dropout/table.md, metrics.json (every run), one_d_error_boxplot.png (like
-               Fig. 16), map/ (the map built from trike.swslog; open in QGIS over world/),
-               drives/ (the chair's loop, SQLite: sws log info), runs/*/ (trajectory.tum for evo,
-               health.csv); docs/scenarios.md.
+               Fig. 16); per world seed, world_seed_1/: map/ (the map built from trike.swslog;
+               open in QGIS over world/), drives/ (the chair's loop, SQLite: sws log info),
+               runs/*/ (trajectory.tum for evo, health.csv); docs/scenarios.md.
 MSG
