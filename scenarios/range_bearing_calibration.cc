@@ -35,6 +35,19 @@ struct Window {
   double true_distance_m = 0.0, true_turned_rad = 0.0;  // the truth's, along its mean heading
 };
 
+// The normal equations of y ~ a x1 + b x2: A'A and A'y.
+struct NormalEquations {
+  Eigen::Matrix2d ata = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d aty = Eigen::Vector2d::Zero();
+  NormalEquations(const std::vector<double>& y, const std::vector<double>& x1, const std::vector<double>& x2) {
+    for (size_t i = 0; i < y.size(); ++i) {
+      const Eigen::Vector2d a(x1[i], x2[i]);
+      ata += a * a.transpose();
+      aty += a * y[i];
+    }
+  }
+};
+
 // a, b >= 0 minimizing sum (y - a x1 - b x2)^2.
 Eigen::Vector2d NonNegativeLeastSquares(const std::vector<double>& y, const std::vector<double>& x1, const std::vector<double>& x2) {
   const auto residual = [&](const Eigen::Vector2d& p) {
@@ -42,13 +55,9 @@ Eigen::Vector2d NonNegativeLeastSquares(const std::vector<double>& y, const std:
     for (size_t i = 0; i < y.size(); ++i) s += std::pow(y[i] - p(0) * x1[i] - p(1) * x2[i], 2);
     return s;
   };
-  Eigen::Matrix2d ata = Eigen::Matrix2d::Zero();
-  Eigen::Vector2d aty = Eigen::Vector2d::Zero();
-  for (size_t i = 0; i < y.size(); ++i) {
-    const Eigen::Vector2d a(x1[i], x2[i]);
-    ata += a * a.transpose();
-    aty += a * y[i];
-  }
+  const NormalEquations n(y, x1, x2);
+  const Eigen::Matrix2d& ata = n.ata;
+  const Eigen::Vector2d& aty = n.aty;
   std::vector<Eigen::Vector2d> candidates;
   if (std::abs(ata.determinant()) > 1e-300) candidates.push_back(ata.ldlt().solve(aty));
   candidates.push_back({ata(0, 0) > 0 ? std::max(0.0, aty(0) / ata(0, 0)) : 0.0, 0.0});
@@ -127,24 +136,22 @@ CalibrationResult CalibrateRangeBearing(const CalibrationOptions& o) {
     }
   }
   // The scales: least squares on the distance (through zero) and on the heading (with a bias).
-  double dd = 0.0, dt_sum = 0.0;
-  Eigen::Matrix2d ata = Eigen::Matrix2d::Zero();
-  Eigen::Vector2d aty = Eigen::Vector2d::Zero();
+  double reported2 = 0.0, reported_true = 0.0;  // sum d^2 and sum d d_true over the windows
+  std::vector<double> true_turned, turned, durations;
   int driving = 0, turning = 0;
   for (const Window& x : windows) {
-    dd += x.distance_m * x.distance_m, dt_sum += x.distance_m * x.true_distance_m;
+    reported2 += x.distance_m * x.distance_m, reported_true += x.distance_m * x.true_distance_m;
     driving += std::abs(x.distance_m) > 0.05;
     turning += std::abs(x.turned_rad) > 0.05;
-    const Eigen::Vector2d a(x.turned_rad, x.duration_s);
-    ata += a * a.transpose();
-    aty += a * x.true_turned_rad;
+    true_turned.push_back(x.true_turned_rad), turned.push_back(x.turned_rad), durations.push_back(x.duration_s);
   }
   if (driving < 10 || turning < 10)
     throw InputError(fmt::format("{}: too little motion to fit the odometry: {} windows of {} s driving and {} turning "
                                  "(10 of each needed)", file, driving, o.window_s, turning));
   localization::OdometryErrorModel& odo = robot.odometry;
-  odo.v_scale = dt_sum / dd;
-  const Eigen::Vector2d turn = ata.ldlt().solve(aty);
+  odo.v_scale = reported_true / reported2;
+  const NormalEquations heading(true_turned, turned, durations);
+  const Eigen::Vector2d turn = heading.ata.ldlt().solve(heading.aty);
   odo.w_scale = turn(0);
   odo.w_bias_radps = turn(1);
   // The noise: each window's squared residual over n dt^2 (= duration period) against the mean

@@ -11,7 +11,6 @@ namespace sws::localization {
 namespace {
 
 Eigen::Vector3d AsVector(const Rigid2d& p) { return {p.translation().x(), p.translation().y(), p.rotation()}; }
-Rigid2d AsPose(const Eigen::Vector3d& v) { return Rigid2d(v.head<2>(), v(2)); }
 
 }  // namespace
 

@@ -73,6 +73,7 @@ struct PoleParticleFilterConfig {
   // from that Gaussian, and weighted by the sightings' likelihood under its prior. With a motion
   // model fitted to the odometry's true noise (a range-bearing robot's), the motion proposal puts
   // few particles where the sightings say and the set shrinks below the posterior; this one does not.
+  // It has no slip ratios (Predict's `slipping` is not used): it is for range-bearing robots.
   std::string proposal = "motion";
   double resample_ess_fraction = 0.5;
   // Regularized resampling with kernel shrinkage (Liu and West 2001): after a resampling each

@@ -268,6 +268,7 @@ TEST(PoleParticleFilter, IdAssociationTakesTheNamedLandmark) {
     return filter.MeanPose();
   };
   EXPECT_LT((run({10, 11, 12}).translation() - truth.translation()).norm(), 0.2);
+  EXPECT_GT((run({}).translation() - truth.translation()).norm(), 1.0) << "by geometry the sightings fit the wrong posts";
 }
 
 }  // namespace
