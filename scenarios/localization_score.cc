@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "stack/common/angle.h"
 #include "stack/localization/landmark_grid.h"
 
@@ -99,12 +101,24 @@ void ScoreOneD(const std::vector<LocalizedPose>& trajectory, const std::vector<R
 TrajectoryScore ScoreTrajectory(const std::vector<LocalizedPose>& trajectory, const PlanarTrack& truth,
                                 const std::vector<Eigen::Vector2d>& true_poles, const std::vector<localization::MapLandmark>& reference,
                                 const LocalizeConfig& config) {
-  std::vector<Rigid2d> true_pose;
-  for (const LocalizedPose& p : trajectory) true_pose.push_back(truth.At(p.stamp));
   TrajectoryScore s;
-  ScoreFailures(trajectory, true_pose, config, &s);
-  ScoreOneD(trajectory, true_pose, true_poles, reference, config, &s);
+  for (const LocalizedPose& p : trajectory) s.true_pose.push_back(truth.At(p.stamp));
+  ScoreFailures(trajectory, s.true_pose, config, &s);
+  ScoreOneD(trajectory, s.true_pose, true_poles, reference, config, &s);
   return s;
+}
+
+std::string ErrorsCsv(const std::vector<LocalizedPose>& trajectory, const std::vector<Rigid2d>& true_pose) {
+  std::string out = "t_s,error_m,along_track_m,cross_track_m,heading_error_rad,true_x_m,true_y_m,true_yaw_rad\n";
+  for (size_t k = 0; k < trajectory.size() && k < true_pose.size(); ++k) {
+    const Rigid2d& t = true_pose[k];
+    const Eigen::Vector2d d = trajectory[k].map_from_base.translation() - t.translation();
+    const Eigen::Vector2d local = t.RotationMatrix().transpose() * d;  // in the true base frame: x ahead, y left
+    out += fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.5f},{:.4f},{:.4f},{:.5f}\n", trajectory[k].stamp.seconds(), d.norm(), local.x(),
+                       local.y(), WrapAngle(trajectory[k].map_from_base.rotation() - t.rotation()), t.translation().x(),
+                       t.translation().y(), t.rotation());
+  }
+  return out;
 }
 
 }  // namespace sws::scenarios

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "scenarios/localize_run.h"
@@ -14,6 +15,7 @@
 namespace sws::scenarios {
 
 struct TrajectoryScore {
+  std::vector<Rigid2d> true_pose;      // the true pose at each update
   std::vector<double> errors;          // position error at each update (m)
   std::vector<double> heading;         // heading error at each update (rad, wrapped)
   std::vector<double> one_d_errors_m;  // at each reference landmark, in the order passed
@@ -28,5 +30,10 @@ struct TrajectoryScore {
 TrajectoryScore ScoreTrajectory(const std::vector<LocalizedPose>& trajectory, const PlanarTrack& truth,
                                 const std::vector<Eigen::Vector2d>& true_poles, const std::vector<localization::MapLandmark>& reference,
                                 const LocalizeConfig& config);
+
+// One row per update: the estimate's error against the true pose, along and across the true
+// heading (positive: ahead, to the left) and in heading, with the true pose, for plotting where
+// and when a run went off (docs/localization.md).
+std::string ErrorsCsv(const std::vector<LocalizedPose>& trajectory, const std::vector<Rigid2d>& true_pose);
 
 }  // namespace sws::scenarios

@@ -412,6 +412,7 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
   const std::vector<double>& heading = score.heading;
   const std::vector<double>& one_d = score.one_d_errors_m;
   r.one_d_errors_m = one_d;
+  r.true_pose = score.true_pose;
 
   r.metrics = {{"rmse_m", RootMeanSquare(errors)},
                {"median_1d_error_m", one_d.empty() ? 0.0 : Quantile(one_d, 0.5)},

@@ -85,6 +85,7 @@ struct LocalizedPose {
 
 struct LocalizeResult {
   std::vector<LocalizedPose> trajectory;  // one per filter update
+  std::vector<Rigid2d> true_pose;          // the ground truth at each update (none without one)
   nlohmann::ordered_json metrics;          // the metrics.json keys (docs/localization.md)
   std::vector<double> one_d_errors_m;      // at each reference landmark, in the order passed
   int map_landmarks = 0, used_landmarks = 0, sweeps = 0;

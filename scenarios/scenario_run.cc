@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "scenarios/false_landmarks.h"
+#include "scenarios/localization_score.h"
 #include "scenarios/record_run.h"
 #include "stack/common/error.h"
 #include "stack/common/parallel_for.h"
@@ -303,7 +304,7 @@ ScenarioResult RunScenario(const LoadedScenario& scenario, io::OutputDirectory& 
           result.runs.push_back({p.world_seed, name, f, seed, {}, {}, {}});
           inputs.push_back({&p, file});
         }
-  std::vector<std::string> tums(result.runs.size()), healths(result.runs.size());
+  std::vector<std::string> tums(result.runs.size()), healths(result.runs.size()), errors(result.runs.size());
   std::atomic<size_t> done{0};
   RunInParallel(result.runs.size(), jobs, [&](size_t k) {
     ScenarioRun& run = result.runs[k];
@@ -321,6 +322,7 @@ ScenarioResult RunScenario(const LoadedScenario& scenario, io::OutputDirectory& 
     for (const LocalizedPose& p : r.trajectory) run.estimate_xy.push_back(p.map_from_base.translation());
     tums[k] = TrajectoryTum(r.trajectory);
     healths[k] = HealthCsv(r.trajectory);
+    errors[k] = ErrorsCsv(r.trajectory, r.true_pose);
     report("localize", static_cast<double>(++done), static_cast<double>(result.runs.size()));
   });
   for (size_t k = 0; k < result.runs.size(); ++k) {
@@ -329,6 +331,7 @@ ScenarioResult RunScenario(const LoadedScenario& scenario, io::OutputDirectory& 
         fmt::format("{}runs/{}_{}_s{}/", WorldFolder(run.world_seed), run.drive, FractionName(run.landmark_fraction), run.seed);
     out.Add(dir + "trajectory.tum", tums[k]);
     out.Add(dir + "health.csv", healths[k]);
+    out.Add(dir + "errors.csv", errors[k]);
   }
 
   // Per world and fraction, and per fraction over the worlds, pooled over drives and seeds.

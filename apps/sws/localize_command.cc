@@ -8,6 +8,7 @@
 
 #include "apps/sws/commands.h"
 #include "apps/sws/progress_bar.h"
+#include "scenarios/localization_score.h"
 #include "scenarios/localize_run.h"
 #include "stack/common/config.h"
 #include "stack/io/output_files.h"
@@ -39,6 +40,7 @@ void Run(LocalizeCommandOptions& o) {
   metrics["config"] = JsonArchive::ToJson(o.run.config);
   out.Add("trajectory.tum", scenarios::TrajectoryTum(r.trajectory));
   out.Add("health.csv", scenarios::HealthCsv(r.trajectory));
+  if (!r.true_pose.empty()) out.Add("errors.csv", scenarios::ErrorsCsv(r.trajectory, r.true_pose));
   out.Add("metrics.json", metrics.dump(2) + "\n");
   out.Commit();
   const auto& m = r.metrics;
@@ -83,7 +85,7 @@ void AddLocalizeCommand(CLI::App& app) {
       ->check(CLI::IsMember({"particle_filter", "ekf"}));
   c->add_option("--association", o->association, "Range-bearing log: auto (ids when the log has them), ids or geometry")
       ->check(CLI::IsMember({"auto", "ids", "geometry"}));
-  c->add_option("--out", o->out_dir, "Output folder: trajectory.tum, health.csv, metrics.json (written only when complete)")->required();
+  c->add_option("--out", o->out_dir, "Output folder: trajectory.tum, health.csv, metrics.json, and errors.csv against the ground truth when the log has one (written only when complete)")->required();
   c->callback([o] { Run(*o); });
 }
 

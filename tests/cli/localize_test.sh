@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # sws localize on a short chair drive in the tiny world against the world's own landmarks: the
-# documented files and metrics keys, localized within the stated tolerance, the same seed gives
+# documented files (errors.csv against the log's truth) and metrics keys, localized within the stated tolerance, the same seed gives
 # the same metrics, and bad input (a fraction outside [0, 1], a map of another world or world seed, a log
 # without the chair's streams, a missing map) gives exit code 2, a message naming what is wrong,
 # and no output folder.
@@ -28,6 +28,13 @@ awk -v r="$(value rmse_m)" 'BEGIN { exit !(r < 0.15) }' || fail "rmse_m $(value 
 [ "$(value lost_events)" = 0 ] || fail "lost events: $(value lost_events)"
 "$sws" localize "$tmp/chair.swslog" --map "$tmp/world" --out "$tmp/loc2" >/dev/null 2>&1 || fail "localize again"
 cmp -s "$tmp/loc/trajectory.tum" "$tmp/loc2/trajectory.tum" || fail "same seed, different trajectories"
+# errors.csv (the log has ground truth): a row per health.csv row, whose largest error is metrics.json's max_error_m.
+head -n 1 "$tmp/loc/errors.csv" | grep -q "^t_s,error_m,along_track_m,cross_track_m,heading_error_rad,true_x_m,true_y_m,true_yaw_rad$" ||
+  fail "errors.csv header: $(head -n 1 "$tmp/loc/errors.csv")"
+[ "$(wc -l <"$tmp/loc/errors.csv")" = "$(wc -l <"$tmp/loc/health.csv")" ] || fail "errors.csv and health.csv differ in rows"
+max_csv=$(awk -F, 'NR > 1 && $2 > m { m = $2 } END { print m }' "$tmp/loc/errors.csv")
+awk -v a="$max_csv" -v b="$(value max_error_m)" 'BEGIN { d = a - b; exit !(d < 1e-3 && d > -1e-3) }' ||
+  fail "errors.csv's largest error $max_csv is not max_error_m $(value max_error_m)"
 
 expect_error "fraction above 1" "$tmp/e1" "landmark-fraction" localize "$tmp/chair.swslog" --map "$tmp/world" --landmark-fraction 1.5 --out "$tmp/e1"
 expect_error "map of another world" "$tmp/e2" "another world" localize "$tmp/chair.swslog" --map "$tmp/other" --out "$tmp/e2"
