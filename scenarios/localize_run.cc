@@ -259,14 +259,14 @@ std::string TrajectoryTum(const std::vector<LocalizedPose>& trajectory) {
 std::string HealthCsv(const std::vector<LocalizedPose>& trajectory) {
   std::string out =
       "t_s,x_m,y_m,yaw_rad,sigma_x_m,sigma_y_m,sigma_yaw_rad,observations,associated,expected,associated_fraction,"
-      "seen_fraction,mean_nis,spread_m,effective_particles,recoveries,lost\n";
+      "seen_fraction,mean_nis,spread_m,effective_particles,recoveries,alignments,lost\n";
   for (const LocalizedPose& p : trajectory) {
     const localization::LocalizationHealth& h = p.health;
-    out += fmt::format("{:.3f},{:.4f},{:.4f},{:.5f},{:.4f},{:.4f},{:.5f},{},{},{},{:.3f},{:.3f},{:.3f},{:.4f},{:.1f},{},{}\n", p.stamp.seconds(),
+    out += fmt::format("{:.3f},{:.4f},{:.4f},{:.5f},{:.4f},{:.4f},{:.5f},{},{},{},{:.3f},{:.3f},{:.3f},{:.4f},{:.1f},{},{},{}\n", p.stamp.seconds(),
                        p.map_from_base.translation().x(), p.map_from_base.translation().y(), p.map_from_base.rotation(),
                        std::sqrt(p.covariance(0, 0)), std::sqrt(p.covariance(1, 1)), std::sqrt(p.covariance(2, 2)),
                        h.observations, h.associated, h.expected, h.associated_fraction, h.seen_fraction, h.mean_nis, h.spread_m,
-                       h.effective_particles, h.recoveries, h.lost ? 1 : 0);
+                       h.effective_particles, h.recoveries, h.alignments, h.lost ? 1 : 0);
   }
   return out;
 }

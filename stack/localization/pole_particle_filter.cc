@@ -11,7 +11,7 @@
 namespace sws::localization {
 
 PoleParticleFilter::PoleParticleFilter(const LandmarkGrid& map, const PoleParticleFilterConfig& config, RandomStream random)
-    : map_(map), config_(config), random_(std::move(random)), motion_(config.motion) {
+    : map_(map), config_(config), random_(std::move(random)), motion_(config.motion), fixes_(config.align_window_m) {
   observations_proposal_ = config.proposal == "observations";
   SWS_CHECK(!(observations_proposal_ && config.update_landmarks), "the observations proposal does not update landmarks");
   q_ = Eigen::Vector3d(config.range_sigma_m * config.range_sigma_m, config.bearing_sigma_rad * config.bearing_sigma_rad,
@@ -37,6 +37,8 @@ void PoleParticleFilter::Initialize(const Rigid2d& pose, const Eigen::Matrix3d& 
   health_ = {};
   miss_streak_ = 0;
   odometry_ = Rigid2d();
+  travelled_m_ = 0.0;
+  fixes_.Clear();
   ForgetSinceFix();
 }
 
@@ -46,6 +48,7 @@ void PoleParticleFilter::Predict(double v_mps, double omega_radps, double dt_s, 
   slipping_ = slipping;
   odometry_ = DriveArc(odometry_, v_mps, omega_radps, dt_s);
   since_fix_m_ += std::abs(v_mps * dt_s);
+  travelled_m_ += std::abs(v_mps * dt_s);
   if (observations_proposal_) {
     // The noise is carried, not sampled: it is drawn at the next correction, with the sightings.
     motion_covariance_ = motion_.Propagate(since_correction_, v_mps, omega_radps, dt_s, motion_covariance_);
@@ -53,8 +56,22 @@ void PoleParticleFilter::Predict(double v_mps, double omega_radps, double dt_s, 
     for (Particle& p : particles_) p.pose = DriveArc(p.pose, v_mps, omega_radps, dt_s);
     return;
   }
-  for (Particle& p : particles_)
+  if (!config_.mean_preserving_noise) {
+    for (Particle& p : particles_)
+      p.pose = motion_.Sample(p.pose, v_mps * (slipping ? 1.0 - p.slip_ratio : 1.0), omega_radps, dt_s, random_);
+    return;
+  }
+  // Each particle's noise, less the set's weighted mean of it: the spread grows as the model
+  // says, the mean moves with the odometry.
+  Eigen::Vector3d mean_noise = Eigen::Vector3d::Zero();
+  for (Particle& p : particles_) {
+    const Rigid2d free = DriveArc(p.pose, v_mps, omega_radps, dt_s);
     p.pose = motion_.Sample(p.pose, v_mps * (slipping ? 1.0 - p.slip_ratio : 1.0), omega_radps, dt_s, random_);
+    mean_noise += std::exp(p.log_weight) *
+                  Eigen::Vector3d(p.pose.translation().x() - free.translation().x(), p.pose.translation().y() - free.translation().y(),
+                                  WrapAngle(p.pose.rotation() - free.rotation()));
+  }
+  for (Particle& p : particles_) p.pose = Rigid2d(p.pose.translation() - mean_noise.head<2>(), p.pose.rotation() - mean_noise(2));
 }
 
 int PoleParticleFilter::Associate(const Particle& p, const Rigid2d& sensor, const PoleMeasurement& z,
@@ -269,6 +286,22 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   const bool map_unseen = health_.seen_fraction < config_.lost_min_seen;
   health_.lost = unexplained_observations && map_unseen && expected_sum >= config_.lost_min_expected;
 
+  // The sighting window: the fixes while not lost, and the set aligned on it.
+  if (config_.align_window_m > 0.0) {
+    if (health_.associated > 0 && !health_.lost) {
+      for (size_t i = 0; i < usable.size(); ++i) {
+        const int j = associations[top][i];
+        if (j < 0) continue;
+        const PoleMeasurement& z = *usable[i];
+        const Eigen::Vector2d in_base = base_from_sensor * Eigen::Vector2d(z(0) * std::cos(z(1)), z(0) * std::sin(z(1)));
+        const LandmarkState l = StateOf(best, j);
+        fixes_.Add(travelled_m_, odometry_ * in_base, l.mean.head<2>(), j, 0.5 * l.covariance.topLeftCorner<2, 2>().trace(),
+                   1.0 / (q_(0, 0) + z(0) * z(0) * q_(1, 1)));
+      }
+    }
+    if (!health_.lost) health_.alignments += Align();
+  }
+
   if (health_.associated > 0 && !health_.lost) {
     ForgetSinceFix();
   } else if (!usable.empty() && (since_fix_.empty() || (since_fix_.back().odometry.inverse() * odometry_).translation().norm() >=
@@ -328,6 +361,37 @@ double PoleParticleFilter::DrawFromObservations(Particle& p, const Rigid2d& base
 void PoleParticleFilter::ForgetSinceFix() {
   since_fix_.clear();
   since_fix_m_ = 0.0;
+}
+
+bool PoleParticleFilter::Align() {
+  const std::optional<SightingFit> fit = fixes_.Fit(travelled_m_);
+  if (!fit || fit->sightings < config_.align_min_sightings || fit->landmarks < config_.align_min_landmarks ||
+      fit->spread_m < config_.align_min_spread_m || fit->rms_m > config_.align_max_rms_m ||
+      fit->heading_sigma_rad > config_.align_max_heading_sigma_rad)
+    return false;
+  // The odometry must not have turned off within the window: the older and the newer half,
+  // fitted alone, agree on the heading within align_max_split_rad (the chair's drifts a few
+  // mrad in 60 m; a rigid fit through more would pull the estimate by it).
+  const double middle = 0.5 * (std::max(fixes_.first_m(), travelled_m_ - config_.align_window_m) + fixes_.last_m());
+  const std::optional<SightingFit> older = fixes_.Fit(travelled_m_ - config_.align_window_m, middle);
+  const std::optional<SightingFit> newer = fixes_.Fit(middle, travelled_m_);
+  if (!older || !newer ||
+      std::abs(WrapAngle(older->map_from_odom.rotation() - newer->map_from_odom.rotation())) > config_.align_max_split_rad)
+    return false;
+  // The pose now from the newer half: the odometry's drift since the whole window's middle is
+  // not in it.
+  const Rigid2d target = newer->map_from_odom * odometry_;
+  const Rigid2d mean = MeanPose();
+  if (std::abs(WrapAngle(target.rotation() - mean.rotation())) <= config_.align_min_sigmas * newer->heading_sigma_rad ||
+      (target.translation() - mean.translation()).norm() > config_.align_max_shift_m)
+    return false;
+  // Rigidly: the set keeps its spread about the new mean.
+  const Rigid2d delta = target * mean.inverse();
+  for (Particle& p : particles_) {
+    p.pose = delta * p.pose;
+    p.heading_at_correction = WrapAngle(p.heading_at_correction + delta.rotation());
+  }
+  return true;
 }
 
 bool PoleParticleFilter::InView(const Rigid2d& sensor, const Eigen::Vector3d& landmark) const {

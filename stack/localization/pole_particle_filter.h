@@ -32,6 +32,10 @@
 // and stand where a hypothesis wants poles. For the same reason a hypothesis farther from the
 // estimate than recovery_reach_m plus recovery_reach_per_m of the distance driven since the fix
 // is not taken (among 160 people, 1.3 m after a stop, one lay 1.9 m off).
+// Two additions keep the heading where mapped poles are few (docs/localization.md): the motion
+// noise's mean is taken out at each prediction, so the estimate follows the odometry while it
+// coasts, and the set is aligned on the pose that the sightings of the last tens of metres give
+// when fitted through the odometry as one rigid body (sighting_window.h).
 #pragma once
 
 #include <deque>
@@ -45,13 +49,21 @@
 #include "stack/common/rigid_transform.h"
 #include "stack/localization/landmark_grid.h"
 #include "stack/localization/pole_observation.h"
+#include "stack/localization/sighting_window.h"
 #include "stack/localization/velocity_motion_model.h"
 
 namespace sws::localization {
 
 struct PoleParticleFilterConfig {
   int particles = 60;  // paper
-  VelocityMotionModelConfig motion;
+  // The paper's a2 and a4, and a tenth of its a1 and a3 (noise from translation): at the chair's
+  // 50 Hz odometry the paper's a3 spreads the heading by 4.5 mrad per root second, so the
+  // filter's heading follows the last few sightings and leaves a stretch without mapped poles
+  // 10-20 mrad off, and its a1 spreads the set so far along the track on such a stretch that it
+  // comes out on the pole beside the mapped one (docs/localization.md; tuning worlds 1-10 at half
+  // the landmarks: 12 failures in 30 runs with the paper's, 5 with these, the sighting window, the
+  // mean-preserving noise and the kernel below).
+  VelocityMotionModelConfig motion{0.005, 0.01, 0.0001, 0.1};
   // Measurement noise Q of [range, bearing, signature].
   double range_sigma_m = 0.05;
   double bearing_sigma_rad = 0.02;
@@ -75,14 +87,21 @@ struct PoleParticleFilterConfig {
   // few particles where the sightings say and the set shrinks below the posterior; this one does not.
   // It has no slip ratios (Predict's `slipping` is not used): it is for range-bearing robots.
   std::string proposal = "motion";
+  // The motion proposal: the set's weighted mean of the sampled noise is taken out of every
+  // particle at each prediction, so that the estimate follows the odometry between corrections
+  // instead of random-walking by the noise / sqrt(effective particles) (with the paper's noise
+  // and 60 particles, 12.8 mrad worst heading error over a 14 s coast in the unit test, 3.3 mrad
+  // without the random walk); the spread is the model's.
+  bool mean_preserving_noise = true;
   double resample_ess_fraction = 0.5;
   // Regularized resampling with kernel shrinkage (Liu and West 2001): after a resampling each
   // pose moves to a x + (1 - a) mean + N(0, h^2 Sigma), Sigma the set's weighted covariance
   // before it, a = sqrt(1 - h^2), so the set keeps its mean and spread but not its duplicates.
-  // h = resample_kernel_h; 0 (the chair's default) is plain resampling. Where the motion noise is
-  // small beside the posterior (a range-bearing robot's fitted odometry), duplicates barely part
-  // and the set shrinks to a few poses (docs/range-bearing.md).
-  double resample_kernel_h = 0.0;
+  // h = resample_kernel_h; 0 is plain resampling. Where the motion noise is small beside the
+  // posterior (a range-bearing robot's fitted odometry, the chair's a3), duplicates barely part
+  // and the set shrinks to a few poses (docs/range-bearing.md); with the chair's a3 and plain
+  // resampling a start 77 mrad off was never corrected (tuning world 2).
+  double resample_kernel_h = 0.3;
   // Health over the last health_window updates with observations: lost when at least
   // lost_min_observations were made and fewer than lost_min_associated of them were associated,
   // and of the distinct map landmarks expected in view over the window (within expected_range_m
@@ -115,6 +134,28 @@ struct PoleParticleFilterConfig {
   double recovery_scan_spacing_m = 0.1;    // ... each this far from the one before (a standing
                                            // chair keeps one view of the people around it)
   double recovery_fraction = 0.5;
+  // Alignment on the sighting window (sighting_window.h): the most likely particle's sightings
+  // over the last align_window_m, fitted as one rigid body through the odometry, give the pose
+  // with a heading good to a few mrad where the filter's own, held only by the last few
+  // sightings, may be tens of mrad off: entering a stretch without mapped poles, or after one,
+  // where a single pole's sightings trade a lateral error for a heading error. When the fit holds
+  // at least align_min_sightings of align_min_landmarks distinct landmarks at least
+  // align_min_spread_m apart, fits them within align_max_rms_m, its heading is good to
+  // align_max_heading_sigma_rad, its older and newer halves alone agree on the heading within
+  // align_max_split_rad (the odometry did not turn off within the window), and the filter's mean
+  // heading is more than align_min_sigmas of the newer half's sigma off the newer half's, the
+  // whole set moves rigidly onto the pose the newer half gives (its fit has less of the
+  // odometry's drift since the window's middle), if that is within align_max_shift_m: farther is
+  // a wrong association or a slip, not drift. align_window_m 0 turns it off.
+  double align_window_m = 60.0;
+  int align_min_sightings = 8;
+  int align_min_landmarks = 3;
+  double align_min_spread_m = 8.0;
+  double align_max_rms_m = 0.15;
+  double align_max_heading_sigma_rad = 0.003;
+  double align_max_split_rad = 0.01;
+  double align_min_sigmas = 3.0;
+  double align_max_shift_m = 0.5;
 
   template <class A>
   void Visit(A& a) {
@@ -128,6 +169,7 @@ struct PoleParticleFilterConfig {
     a("update_landmarks", update_landmarks);
 
     a("proposal", proposal, OneOf{{"motion", "observations"}});
+    a("mean_preserving_noise", mean_preserving_noise);
     a("resample_ess_fraction", resample_ess_fraction, {0.0, 1.0});
     a("resample_kernel_h", resample_kernel_h, {0.0, 1.0});
     a("health_window", health_window, {1, 100000});
@@ -153,6 +195,15 @@ struct PoleParticleFilterConfig {
     a("recovery_memory", recovery_memory, {1, 100000});
     a("recovery_scan_spacing_m", recovery_scan_spacing_m, {0.0, 100.0});
     a("recovery_fraction", recovery_fraction, {0.0, 1.0});
+    a("align_window_m", align_window_m, {0.0, 10000.0});
+    a("align_min_sightings", align_min_sightings, {1, 100000});
+    a("align_min_landmarks", align_min_landmarks, {2, 100000});
+    a("align_min_spread_m", align_min_spread_m, {0.0, 10000.0});
+    a("align_max_rms_m", align_max_rms_m, {0.0, 100.0});
+    a("align_max_heading_sigma_rad", align_max_heading_sigma_rad, {0.0, 3.2});
+    a("align_max_split_rad", align_max_split_rad, {0.0, 3.2});
+    a("align_min_sigmas", align_min_sigmas, {0.0, 1000.0});
+    a("align_max_shift_m", align_max_shift_m, {0.0, 1000.0});
   }
 };
 
@@ -163,6 +214,7 @@ struct LocalizationHealth {
   double associated_fraction = 0;  // of the observations, over the health window
   double seen_fraction = 0;        // of the distinct landmarks expected over the health window, those seen
   int recoveries = 0;              // re-anchorings so far
+  int alignments = 0;              // moves onto the sighting window's pose so far
   double mean_nis = 0;             // mean (z - z_j)' Q_j^-1 (z - z_j) / 3 of the associations in the window (about 1 when consistent)
   double spread_m = 0;             // sqrt of the trace of the particles' xy covariance
   double effective_particles = 0;  // 1 / sum w^2 after the update
@@ -226,6 +278,8 @@ class PoleParticleFilter {
   // likely particles around it and returns true.
   bool Reanchor(const std::vector<std::pair<const PoleMeasurement*, int>>& near_misses, const Rigid2d& base_from_sensor);
   void ForgetSinceFix();  // at a fix (or a start): no scans and no distance since it
+  // Moves the set onto the sighting window's pose if its fit passes and the mean is off it (align_* above); true if it did.
+  bool Align();
   // Whether a landmark [x, y, s] is expected in view of the sensor (expected_range_m, field_of_view_rad).
   bool InView(const Rigid2d& sensor, const Eigen::Vector3d& landmark) const;
   // How well a pose explains the scans since the last fix, seen from the poses the odometry
@@ -255,6 +309,8 @@ class PoleParticleFilter {
   };
   int miss_streak_ = 0;  // updates in a row with near misses and no association
   Rigid2d odometry_;     // the odometry (v, omega) integrated since Initialize, noise-free
+  double travelled_m_ = 0.0;  // its distance
+  SightingWindow fixes_;      // the most likely particle's sightings while not lost, in odometry_'s frame
   // The observations proposal: the motion since the last correction (noise-free) and the
   // covariance of its noise, both in the frame of the pose at that correction.
   Rigid2d since_correction_;

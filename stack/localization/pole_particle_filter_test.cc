@@ -39,12 +39,12 @@ struct DriveResult {
 // 1 cm noise, seen from the true pose in the true world. The filter starts `start_error` off.
 // At step jump_step the chair is moved by `jump` (in its own frame) without the odometry knowing:
 // a wheel slip the encoders and the gyro both miss. `visible` (step, index in truth) can hide poles.
-// `speed` (step) can replace the 1 m/s.
+// `speed` (step) can replace the 1 m/s, turn_noise_radps the odometry's 0.01 rad/s.
 using Visibility = std::function<bool(int step, size_t index)>;
 using Speed = std::function<double(int step)>;
 DriveResult Drive(const std::vector<MapLandmark>& truth, const LandmarkGrid& map, const Rigid2d& start_error, uint64_t seed,
                   const PoleParticleFilterConfig& config = {}, int jump_step = -1, const Rigid2d& jump = Rigid2d(),
-                  const Visibility& visible = nullptr, const Speed& speed = nullptr) {
+                  const Visibility& visible = nullptr, const Speed& speed = nullptr, double turn_noise_radps = 0.01) {
   RandomStream world(seed, "world");
   PoleParticleFilter filter(map, config, RandomStream(seed, "filter"));
   Rigid2d pose(0.0, 0.0, 0.0);
@@ -55,7 +55,7 @@ DriveResult Drive(const std::vector<MapLandmark>& truth, const LandmarkGrid& map
     const double v = speed ? speed(k) : 1.0, w = 0.05 * std::sin(k * dt / 4.0);
     pose = DriveArc(pose, v, w, dt);
     if (k == jump_step) pose = pose * jump;
-    filter.Predict(v + world.Normal(0, 0.02), w + world.Normal(0, 0.01), dt);
+    filter.Predict(v + world.Normal(0, 0.02), w + world.Normal(0, turn_noise_radps), dt);
     std::vector<PoleMeasurement> seen;
     for (size_t i = 0; i < truth.size(); ++i) {
       if (visible && !visible(k, i)) continue;
@@ -97,17 +97,18 @@ TEST(PoleParticleFilter, TheLostFlagRisesOnAWrongMapAndStaysDownOnTheRightOne) {
   for (size_t k = 0; k < good.lost.size(); ++k) ASSERT_FALSE(good.lost[k]) << "at " << k * 0.1 << " s";
 }
 
-TEST(PoleParticleFilter, ReanchorsAfterAnUnnoticedOneMetreSlip) {
+TEST(PoleParticleFilter, ReanchorsAfterAnUnnoticedSlipOfOneAndAHalfMetres) {
   const std::vector<MapLandmark> truth = Sidewalk();
   const LandmarkGrid map(truth);
-  // 1.2 m forward at 15 s: far outside the association gate of every particle.
-  const DriveResult run = Drive(truth, map, Rigid2d(), 64, {}, 150, Rigid2d(1.2, 0.0, 0.0));
+  // 1.5 m forward at 15 s: far outside the association gate of every particle (from 1.2 m the
+  // filter finds its way back alone, its noise's mean no longer dragging it: 0.11 m at the end).
+  const DriveResult run = Drive(truth, map, Rigid2d(), 64, {}, 150, Rigid2d(1.5, 0.0, 0.0));
   ASSERT_GT(run.position_error_m[152], 0.8);
   // Within 5 s the filter is back within 10 cm, and stays there.
   for (size_t k = 200; k < run.position_error_m.size(); ++k) ASSERT_LT(run.position_error_m[k], 0.10) << "at " << k * 0.1 << " s";
   PoleParticleFilterConfig no_recovery;
   no_recovery.recovery_fraction = 0.0;
-  const DriveResult stuck = Drive(truth, map, Rigid2d(), 64, no_recovery, 150, Rigid2d(1.2, 0.0, 0.0));
+  const DriveResult stuck = Drive(truth, map, Rigid2d(), 64, no_recovery, 150, Rigid2d(1.5, 0.0, 0.0));
   EXPECT_GT(stuck.position_error_m.back(), 0.8) << "without re-anchoring the filter should stay off";
 }
 
@@ -185,6 +186,35 @@ TEST(PoleParticleFilter, WithLandmarkUpdatesItStaysLocalizedButLooser) {
     tight_sum += tight.position_error_m[k];
   }
   EXPECT_GT(loose_sum, tight_sum);
+}
+
+// The sidewalk's poles end at 20 m and the chair coasts on, its odometry's turn rate as good as
+// the chair's (1 mrad/s), on the paper's filter without alignment: with the noise's mean taken
+// out at each prediction the estimate follows the odometry; without, it random-walks by the noise over the
+// root of the effective particles (as measured over ten seeds, the worst heading error while
+// coasting is 12.8 mrad without on average, 3.3 mrad with).
+TEST(PoleParticleFilter, MeanPreservingNoiseHoldsTheHeadingWhileCoasting) {
+  std::vector<MapLandmark> truth;
+  for (const MapLandmark& l : Sidewalk())
+    if (l.mean.x() <= 20.0) truth.push_back(l);
+  const LandmarkGrid map(truth);
+  PoleParticleFilterConfig held;
+  held.motion.a1 = 0.05;
+  held.motion.a3 = 0.001;
+  held.resample_kernel_h = 0.0;
+  held.align_window_m = 0.0;
+  PoleParticleFilterConfig walking = held;
+  walking.mean_preserving_noise = false;
+  double held_sum = 0.0, walking_sum = 0.0;
+  for (uint64_t seed = 70; seed < 80; ++seed) {
+    // From 26 s, when the last pole leaves the view, to the end at 40 s: the worst heading error.
+    const DriveResult h = Drive(truth, map, Rigid2d(), seed, held, -1, Rigid2d(), nullptr, nullptr, 0.001);
+    const DriveResult w = Drive(truth, map, Rigid2d(), seed, walking, -1, Rigid2d(), nullptr, nullptr, 0.001);
+    held_sum += *std::max_element(h.heading_error_rad.begin() + 260, h.heading_error_rad.end());
+    walking_sum += *std::max_element(w.heading_error_rad.begin() + 260, w.heading_error_rad.end());
+  }
+  std::printf("mean of the worst heading error while coasting: %.2f mrad held, %.2f mrad walking\n", held_sum * 100, walking_sum * 100);
+  EXPECT_LT(held_sum, 0.5 * walking_sum);
 }
 
 TEST(PoleParticleFilter, TheSameSeedGivesTheSameEstimates) {

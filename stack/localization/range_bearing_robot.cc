@@ -19,6 +19,7 @@ PoleParticleFilterConfig RangeBearingFilterDefaults() {
   c.particles = 500;
   c.proposal = "observations";
   c.resample_kernel_h = 0.5;
+  c.align_window_m = 0.0;  // docs/range-bearing.md's figures are without it
   return c;
 }
 
