@@ -14,7 +14,7 @@
 #   bash bench/localization_ablation.sh RUN [OUT]   (VARIANTS="paper defaults" FRACTION=0.5 SEEDS="1 2 3")
 set -uo pipefail
 sws=${SWS:-build/bin/sws}
-run=${1:?usage: localization_ablation.sh RUN [OUT]: RUN is a dropout scenario's output folder}
+run=${1:?usage: localization_ablation.sh RUN [OUT], RUN the output folder of a dropout scenario}
 out=${2:-out/bench/localization_ablation}
 variants=(${VARIANTS:-paper no_align no_mean paper_a1 defaults})
 fraction=${FRACTION:-0.5}
@@ -40,18 +40,17 @@ for v in "${variants[@]}"; do
   mkdir -p "$out/$v"
   config "$v" >"$out/$v/config.yaml" || exit 2
   for w in $worlds; do for s in "${seeds[@]}"; do echo "$w $s"; done; done |
-    xargs -P 2 -n 2 sh -c '"$0" localize "$1/world_seed_$2/drives/drive_1_forward.swslog" --map "$1/world_seed_$2/map" \
-      --landmark-fraction "$3" --seed "$5" --config "$4/config.yaml" --out "$4/w$2_s$5" >"$4/w$2_s$5.txt" 2>&1 ||
-      echo "localize failed: world $2 seed $5 (see $4/w$2_s$5.txt)" >&2' "$sws" "$run" "$fraction" "$out/$v" 2>&1 | sed 's/^/  /' >&2
-  runs=0 failures=0 clean=0 worst=0 medians=()
+    xargs -P 2 -n 2 sh -c 'w=$4 s=$5
+      "$0" localize "$1/world_seed_$w/drives/drive_1_forward.swslog" --map "$1/world_seed_$w/map" \
+        --landmark-fraction "$2" --seed "$s" --config "$3/config.yaml" --out "$3/w${w}_s$s" >"$3/w${w}_s$s.txt" 2>&1 ||
+        echo "localize failed: world $w seed $s (see $3/w${w}_s$s.txt)" >&2' "$sws" "$run" "$fraction" "$out/$v" 2>&1 | sed 's/^/  /' >&2
+  # One line per run: failures, max error, median 1D error; then the row.
   for m in "$out/$v"/w*_s*/metrics.json; do
-    [ -f "$m" ] || continue
-    f=$(value "$m" localization_failures)
-    runs=$((runs + 1)) failures=$((failures + f))
-    [ "$f" -eq 0 ] && clean=$((clean + 1))
-    worst=$(awk -v a="$worst" -v b="$(value "$m" max_error_m)" 'BEGIN { print (b > a ? b : a) }')
-    medians+=("$(value "$m" median_1d_error_m)")
-  done
-  median=$(printf '%s\n' "${medians[@]}" | sort -g | awk '{ a[NR] = $1 } END { if (NR) printf "%.4f", (NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2) }')
-  printf '| %s | %d | %d | %d of %d | %.2f m | %s m |\n' "$v" "$runs" "$failures" "$clean" "$runs" "$worst" "$median"
+    [ -f "$m" ] && echo "$(value "$m" localization_failures) $(value "$m" max_error_m) $(value "$m" median_1d_error_m)"
+  done | sort -k3,3g | awk -v v="$v" '
+    { f += $1; clean += ($1 == 0); if ($2 > worst) worst = $2; median[NR] = $3 }
+    END {
+      m = NR == 0 ? 0 : (NR % 2 ? median[(NR + 1) / 2] : (median[NR / 2] + median[NR / 2 + 1]) / 2)
+      printf "| %s | %d | %d | %d of %d | %.2f m | %.4f m |\n", v, NR, f, clean, NR, worst, m
+    }'
 done

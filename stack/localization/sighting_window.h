@@ -1,12 +1,12 @@
-// The particle filter's recent fixes, for bridging a stretch without mapped poles. Each sighting
-// the most likely particle associated is kept as the point it was seen at in the odometry's frame
-// (the noise-free odometric pose then, times the sighting in the base frame) beside the map
-// landmark's position. Over a few tens of metres the chair's odometry turns a few mrad off, while
-// the filter's heading, which its exaggerated motion noise lets follow the last few sightings
-// only, is 10-20 mrad off as it leaves the last mapped pole behind; over 60 m that is a metre
+// The particle filter's recent fixes, for holding its heading where mapped poles are few. Each
+// sighting the most likely particle associated is kept as the point it was seen at in the
+// odometry's frame (the noise-free odometric pose then, times the sighting in the base frame)
+// beside the map landmark's position. Over a few tens of metres the chair's odometry turns a few
+// mrad off, while the filter's heading, which its motion noise lets follow the last few sightings
+// only, was 10-58 mrad off as it left the last mapped pole behind; over 60 m 20 mrad is a metre
 // across the track (docs/localization.md). The least-squares rigid fit of all the points onto
 // their landmarks at once (weighted 2D Procrustes, Umeyama 1991 without scale) gives
-// map_from_odom, and so the pose at the gap's start, from every sighting over the window.
+// map_from_odom, and so the pose now, from every sighting over the window.
 #pragma once
 
 #include <Eigen/Core>
