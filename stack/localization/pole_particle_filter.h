@@ -142,7 +142,10 @@ struct PoleParticleFilterConfig {
   // at least align_min_sightings of align_min_landmarks distinct landmarks at least
   // align_min_spread_m apart, fits them within align_max_rms_m, its heading is good to
   // align_max_heading_sigma_rad, its older and newer halves alone agree on the heading within
-  // align_max_split_rad (the odometry did not turn off within the window), and the filter's mean
+  // align_max_split_rad (the odometry did not turn off within the window: at 10 mrad the ACFR
+  // Car Park's Ute, whose odometry is poorer than the chair's, went from 0.066-0.069 m RMSE to
+  // 0.074-0.079 m; at 5 mrad it is 0.068-0.069 m, and the chair's 30 tuning runs are the same to
+  // the last digit as at 10), and the filter's mean
   // heading is more than align_min_sigmas of the newer half's sigma off the newer half's, the
   // whole set moves rigidly onto the pose the newer half gives (its fit has less of the
   // odometry's drift since the window's middle), if that is within align_max_shift_m: farther is
@@ -153,7 +156,7 @@ struct PoleParticleFilterConfig {
   double align_min_spread_m = 8.0;
   double align_max_rms_m = 0.15;
   double align_max_heading_sigma_rad = 0.003;
-  double align_max_split_rad = 0.01;
+  double align_max_split_rad = 0.005;
   double align_min_sigmas = 3.0;
   double align_max_shift_m = 0.5;
 
