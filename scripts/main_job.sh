@@ -29,5 +29,5 @@ Pictures:      $out/lehigh_loop_top.png  (map: poles by type, route, stops, dest
 Dropout:       $out/dropout/table.md, metrics.json (every run), one_d_error_boxplot.png (like
                Fig. 16); per world seed, world_seed_1/: map/ (the map built from trike.swslog;
                open in QGIS over world/), drives/ (the chair's loop, SQLite: sws log info),
-               runs/*/ (trajectory.tum for evo, health.csv); docs/scenarios.md.
+               runs/*/ (trajectory.tum for evo, health.csv, errors.csv against the truth); docs/scenarios.md.
 MSG
