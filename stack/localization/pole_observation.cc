@@ -18,6 +18,10 @@ PredictedPole PredictPole(const Rigid2d& map_from_sensor, const Eigen::Vector3d&
   return p;
 }
 
+Eigen::Vector2d SightedPoint(const Rigid2d& frame_from_sensor, const PoleMeasurement& z) {
+  return frame_from_sensor * Eigen::Vector2d(z(0) * std::cos(z(1)), z(0) * std::sin(z(1)));
+}
+
 PoleMeasurement Innovation(const PoleMeasurement& z, const PoleMeasurement& z_hat) {
   PoleMeasurement v = z - z_hat;
   v(1) = WrapAngle(v(1));

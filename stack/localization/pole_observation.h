@@ -22,6 +22,10 @@ struct PredictedPole {
 // map_from_sensor: the sensor's planar pose; landmark: [x, y, s].
 PredictedPole PredictPole(const Rigid2d& map_from_sensor, const Eigen::Vector3d& landmark);
 
+// Where observation z puts the pole's axis in the frame of frame_from_sensor (the inverse of
+// PredictPole's range and bearing).
+Eigen::Vector2d SightedPoint(const Rigid2d& frame_from_sensor, const PoleMeasurement& z);
+
 // d z / d [x, y, theta] of the base's pose map_from_base, for a sensor at base_from_sensor, by
 // central differences (the filters' pose updates and their gates).
 Eigen::Matrix3d PoleJacobianInPose(const Rigid2d& map_from_base, const Rigid2d& base_from_sensor, const Eigen::Vector3d& landmark);

@@ -57,5 +57,14 @@ TEST(PoleObservation, SignatureSeparatesNearbyPolesOfDifferentRadius) {
   EXPECT_GT(sign.weight, 100.0 * tree.weight);
 }
 
+// SightedPoint undoes PredictPole: a pole predicted from a sensor pose is put back where it stands.
+TEST(PoleObservation, SightedPointInvertsThePrediction) {
+  const Rigid2d sensor(3.0, -2.0, 2.5);
+  const Eigen::Vector3d pole(-1.5, 4.0, 0.1);
+  const Eigen::Vector2d back = SightedPoint(sensor, PredictPole(sensor, pole).z);
+  EXPECT_NEAR(back.x(), pole.x(), 1e-12);
+  EXPECT_NEAR(back.y(), pole.y(), 1e-12);
+}
+
 }  // namespace
 }  // namespace sws::localization

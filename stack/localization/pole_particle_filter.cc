@@ -248,7 +248,7 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   const double recovery_radius = std::min(config_.recovery_radius_max_m,
                                           config_.recovery_radius_m + config_.recovery_radius_growth * since_fix_m_);
   for (const PoleMeasurement* z : unexplained) {
-    const Eigen::Vector2d at = sensor * Eigen::Vector2d((*z)(0) * std::cos((*z)(1)), (*z)(0) * std::sin((*z)(1)));
+    const Eigen::Vector2d at = SightedPoint(sensor, *z);
     near.clear();
     map_.Query(at, recovery_radius, &near);
     for (int j : near) {
@@ -293,9 +293,8 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
         const int j = associations[top][i];
         if (j < 0) continue;
         const PoleMeasurement& z = *usable[i];
-        const Eigen::Vector2d in_base = base_from_sensor * Eigen::Vector2d(z(0) * std::cos(z(1)), z(0) * std::sin(z(1)));
         const LandmarkState l = StateOf(best, j);
-        fixes_.Add(travelled_m_, odometry_ * in_base, l.mean.head<2>(), j, 0.5 * l.covariance.topLeftCorner<2, 2>().trace(),
+        fixes_.Add(travelled_m_, odometry_ * SightedPoint(base_from_sensor, z), l.mean.head<2>(), j, 0.5 * l.covariance.topLeftCorner<2, 2>().trace(),
                    1.0 / (q_(0, 0) + z(0) * z(0) * q_(1, 1)));
       }
     }
