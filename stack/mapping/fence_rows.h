@@ -1,5 +1,6 @@
 // Fence posts are poles to a lidar but not landmarks to keep (the paper's second-block false
-// positives): thin posts standing in a row a few metres apart along a property line. Street signs
+// positives): thin posts standing in a row a few metres apart along a property line; so are the
+// mullions of a glass front. Street signs
 // and meters stand alone or in pairs, and trees and meters are thicker. A landmark no thicker than
 // max_signature_m with two such neighbours within max_spacing_m on either side of it, nearly in
 // line (the angle at it at least min_row_angle_rad), is in a row, and so are those neighbours.
@@ -11,7 +12,10 @@ namespace sws::mapping {
 
 struct FenceRowConfig {
   bool enabled = true;
-  double max_signature_m = 0.05;    // chain-link posts: 2.5-3.5 cm radius
+  // Chain-link posts: 2.5-3.5 cm radius; a glass front's mullions (8 x 12 cm, a row 1.6 m apart
+  // where the wall behind is not seen) up to 0.07 (tuning worlds 1-10: 3 false positives in a row
+  // at 0.07, none at 0.05; the first street pole in a row appears at 0.11).
+  double max_signature_m = 0.07;
   double max_spacing_m = 4.0;
   double min_row_angle_rad = 2.8;   // 160 deg
 

@@ -12,7 +12,7 @@ Landmark At(double x, double y, double signature) {
   return l;
 }
 
-TEST(FenceRows, RemoveARowOfThinPostsAndKeepSignsMetersAndTrees) {
+TEST(FenceRows, RemoveRowsOfThinPostsAndMullionsAndKeepSignsMetersAndTrees) {
   LandmarkMap map;
   for (int k = 0; k < 6; ++k) map.push_back(At(10.0 + 2.5 * k, 5.0 + 0.03 * (k % 2), 0.03));  // a fence, 2.5 m posts
   map.push_back(At(0.0, 0.0, 0.03));   // a street sign ...
@@ -21,11 +21,15 @@ TEST(FenceRows, RemoveARowOfThinPostsAndKeepSignsMetersAndTrees) {
   map.push_back(At(30.0, 0.0, 0.03));  // three thin posts 3 m apart but round a corner: no line
   map.push_back(At(33.0, 0.0, 0.03));
   map.push_back(At(33.0, 3.0, 0.03));
+  for (int k = 0; k < 3; ++k) map.push_back(At(50.0 + 1.6 * k, 8.0, 0.065));  // a glass front's mullions
   int removed = 0;
   const LandmarkMap kept = RemoveFenceRows(map, {}, &removed);
-  EXPECT_EQ(removed, 6);
-  ASSERT_EQ(kept.size(), map.size() - 6);
-  for (const Landmark& l : kept) EXPECT_FALSE(l.position_m.y() > 4.9 && l.position_m.x() >= 10.0) << l.position_m.transpose();
+  EXPECT_EQ(removed, 9);
+  ASSERT_EQ(kept.size(), map.size() - 9);
+  for (const Landmark& l : kept) {
+    EXPECT_FALSE(l.position_m.y() > 4.9 && l.position_m.x() >= 10.0 && l.position_m.x() < 30.0) << l.position_m.transpose();
+    EXPECT_FALSE(l.position_m.x() >= 50.0) << l.position_m.transpose();
+  }
   FenceRowConfig off;
   off.enabled = false;
   EXPECT_EQ(RemoveFenceRows(map, off, &removed).size(), map.size());

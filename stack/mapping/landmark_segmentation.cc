@@ -318,17 +318,29 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const 
   if (!scans.empty() && (!full_once || since_window > 0)) process_window();  // the tail
   // A thin pole that an overlapping window found against a wall stands at that wall: the facade
   // behind a glass front is seen in pieces between its mullions, and a window that sees only
-  // short pieces took the mullion for a street pole. (A tree by a facade is thicker.)
+  // short pieces took the mullion for a street pole. (A tree by a facade is thicker.) And a pole
+  // found against a wall in as many windows as free of one is at that wall (wall_vote_max_signature_m).
   if (config.reject_at_wall) {
-    std::erase_if(candidates, [&](const LandmarkCandidate& c) {
-      if (c.signature_m > config.wall_neighbour_max_signature_m) return false;
-      for (const auto& [window, xy] : at_wall_seen)
-        if (std::abs(window - c.window) <= 1 && (xy - c.centroid_m.head<2>()).norm() < config.duplicate_radius_m) {
-          ++stats.wall_rejected;
-          return true;
-        }
-      return false;
-    });
+    const double r = config.duplicate_radius_m;
+    std::vector<bool> at_wall(candidates.size(), false);
+    for (size_t k = 0; k < candidates.size(); ++k) {
+      const LandmarkCandidate& c = candidates[k];
+      if (c.signature_m > std::max(config.wall_neighbour_max_signature_m, config.wall_vote_max_signature_m)) continue;
+      int walls = 0, free = 0;
+      for (const auto& [window, xy] : at_wall_seen) {
+        if ((xy - c.centroid_m.head<2>()).norm() >= r) continue;
+        ++walls;
+        if (std::abs(window - c.window) <= 1 && c.signature_m <= config.wall_neighbour_max_signature_m) at_wall[k] = true;
+      }
+      for (const LandmarkCandidate& o : candidates) free += (o.centroid_m.head<2>() - c.centroid_m.head<2>()).norm() < r;
+      if (c.signature_m <= config.wall_vote_max_signature_m && walls > 0 && walls >= free) at_wall[k] = true;
+    }
+    std::vector<LandmarkCandidate> kept;
+    for (size_t k = 0; k < candidates.size(); ++k) {
+      if (at_wall[k]) ++stats.wall_rejected;
+      else kept.push_back(std::move(candidates[k]));
+    }
+    candidates = std::move(kept);
   }
   return candidates;
 }

@@ -50,6 +50,12 @@ struct LandmarkSegmentationConfig {
   // thin_pole_wall_min_extent_m long, and is dropped too when an overlapping window rejected it.
   double wall_neighbour_max_signature_m = 0.07;
   double thin_pole_wall_min_extent_m = 0.75;
+  // A pole no thicker than this that the lidar found against a wall in at least as many windows
+  // as it found it free of one is the wall's: where the trike turns at a corner by a glass front,
+  // some windows see the facade behind a mullion and others, more than one window away, do not
+  // (tuning worlds 1-10: two false positives; the street poles found at a wall in some window
+  // are trees of 0.13 m and more beside a facade).
+  double wall_vote_max_signature_m = 0.1;
   // A cluster that fails the gates is searched for poles whose foot is cluttered (a chained
   // bike, a bench against a pole): its part above stem_band_bottom_m (over bikes, benches, bins
   // and hydrants) is clustered again, and the cluster's points under each pole-shaped part (its
@@ -81,6 +87,7 @@ struct LandmarkSegmentationConfig {
     a("wall_min_height_m", wall_min_height_m, {0.0, 100.0});
     a("wall_neighbour_max_signature_m", wall_neighbour_max_signature_m, {0.0, 10.0});
     a("thin_pole_wall_min_extent_m", thin_pole_wall_min_extent_m, {0.0, 100.0});
+    a("wall_vote_max_signature_m", wall_vote_max_signature_m, {0.0, 10.0});
     a("recover_stems", recover_stems);
     a("stem_band_bottom_m", stem_band_bottom_m, {0.0, 10.0});
     a("stem_column_margin_m", stem_column_margin_m, {0.0, 1.0});
