@@ -11,7 +11,7 @@
 namespace sws::localization {
 
 PoleParticleFilter::PoleParticleFilter(const LandmarkGrid& map, const PoleParticleFilterConfig& config, RandomStream random)
-    : map_(map), config_(config), random_(std::move(random)), motion_(config.motion), fixes_(config.align_window_m) {
+    : map_(map), config_(config), random_(std::move(random)), motion_(config.motion), window_(config.health_window), fixes_(config.align_window_m) {
   observations_proposal_ = config.proposal == "observations";
   SWS_CHECK(!(observations_proposal_ && config.update_landmarks), "the observations proposal does not update landmarks");
   q_ = Eigen::Vector3d(config.range_sigma_m * config.range_sigma_m, config.bearing_sigma_rad * config.bearing_sigma_rad,
@@ -33,7 +33,7 @@ void PoleParticleFilter::Initialize(const Rigid2d& pose, const Eigen::Matrix3d& 
   }
   since_correction_ = Rigid2d();
   motion_covariance_.setZero();
-  window_.clear();
+  window_.Clear();
   health_ = {};
   miss_streak_ = 0;
   odometry_ = Rigid2d();
@@ -238,7 +238,7 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
     if (associations[top][i] >= 0) seen_landmarks.push_back(associations[top][i]);
     else unexplained.push_back(usable[i]);
   }
-  WindowEntry entry{health_.observations, health_.associated, {}, seen_landmarks, nis[top]};
+  HealthWindow::Entry entry{health_.observations, health_.associated, {}, seen_landmarks, nis[top]};
   for (int j : nearby_)
     if (InView(sensor, StateOf(best, j).mean)) entry.expected.push_back(j);
   const int expected = static_cast<int>(entry.expected.size());
@@ -261,28 +261,14 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   if (health_.associated > 0) miss_streak_ = 0;
   else if (expected > 0 && !near_misses.empty()) ++miss_streak_;
 
-  window_.push_back(std::move(entry));
-  while (static_cast<int>(window_.size()) > config_.health_window) window_.pop_front();
-  int observed = 0, matched = 0;
-  double nis_sum = 0.0;
-  std::vector<int> expected_ids, seen_ids;  // distinct landmarks over the window
-  for (const WindowEntry& e : window_) {
-    observed += e.observations, matched += e.associated, nis_sum += e.nis_sum;
-    expected_ids.insert(expected_ids.end(), e.expected.begin(), e.expected.end());
-    seen_ids.insert(seen_ids.end(), e.seen.begin(), e.seen.end());
-  }
-  for (std::vector<int>* ids : {&expected_ids, &seen_ids}) {
-    std::sort(ids->begin(), ids->end());
-    ids->erase(std::unique(ids->begin(), ids->end()), ids->end());
-  }
-  const int expected_sum = static_cast<int>(expected_ids.size());
-  int seen_sum = 0;
-  for (int j : expected_ids) seen_sum += std::binary_search(seen_ids.begin(), seen_ids.end(), j);
-  health_.associated_fraction = observed > 0 ? static_cast<double>(matched) / observed : 0.0;
-  health_.seen_fraction = expected_sum > 0 ? static_cast<double>(seen_sum) / expected_sum : 0.0;
-  health_.mean_nis = matched > 0 ? nis_sum / matched : 0.0;
+  window_.Add(std::move(entry));
+  const HealthWindow::Summary summary = window_.Summarize();
+  const int expected_sum = summary.expected;
+  health_.associated_fraction = summary.associated_fraction;
+  health_.seen_fraction = summary.seen_fraction;
+  health_.mean_nis = summary.mean_nis;
   const bool unexplained_observations =
-      observed >= config_.lost_min_observations && health_.associated_fraction < config_.lost_min_associated;
+      summary.observations >= config_.lost_min_observations && health_.associated_fraction < config_.lost_min_associated;
   const bool map_unseen = health_.seen_fraction < config_.lost_min_seen;
   health_.lost = unexplained_observations && map_unseen && expected_sum >= config_.lost_min_expected;
 

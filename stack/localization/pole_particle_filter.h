@@ -47,6 +47,7 @@
 #include "stack/common/config.h"
 #include "stack/common/random.h"
 #include "stack/common/rigid_transform.h"
+#include "stack/localization/health_window.h"
 #include "stack/localization/landmark_grid.h"
 #include "stack/localization/pole_observation.h"
 #include "stack/localization/sighting_window.h"
@@ -304,12 +305,8 @@ class PoleParticleFilter {
   double clutter_log_weight_;  // what an observation the map does not explain is worth: Eq. 20 at the gate for Q alone
   std::vector<Particle> particles_;
   LocalizationHealth health_;
+  HealthWindow window_;  // the last health_window updates
   bool slipping_ = false;  // the last prediction was during a wheel slip
-  struct WindowEntry {
-    int observations = 0, associated = 0;  // by the most likely particle
-    std::vector<int> expected, seen;       // map landmarks in its view, and those it associated
-    double nis_sum = 0.0;                  // of its associations
-  };
   int miss_streak_ = 0;  // updates in a row with near misses and no association
   Rigid2d odometry_;     // the odometry (v, omega) integrated since Initialize, noise-free
   double travelled_m_ = 0.0;  // its distance
@@ -324,7 +321,6 @@ class PoleParticleFilter {
   };
   std::deque<Scan> since_fix_;  // scans with observations since the estimate last associated while not lost
   double since_fix_m_ = 0.0;    // odometry distance since then
-  std::deque<WindowEntry> window_;  // the last health_window updates
   std::vector<int> nearby_;                            // scratch
 };
 
