@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <mutex>
 
 #include "scenarios/false_landmarks.h"
@@ -254,18 +255,15 @@ std::string MapTable(const std::vector<ScenarioWorldResult>& worlds) {
 
 std::string WorldFolder(uint64_t world_seed) { return fmt::format("world_seed_{}/", world_seed); }
 
-ScenarioResult RunScenario(const LoadedScenario& scenario, io::OutputDirectory& out, int jobs,
-                           const ScenarioProgress& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
+namespace {
+
+using Report = std::function<void(const std::string& stage, double done, double total)>;
+
+// Every world, `jobs` at a time: its map and its drives. One world shows its stages; several
+// show one bar over all their recordings and map builds.
+std::vector<PreparedWorld> PrepareWorlds(const LoadedScenario& scenario, io::OutputDirectory& out, int jobs, const Report& report) {
   const ScenarioSpec& s = scenario.spec;
   std::mutex mutex;
-  const auto report = [&](const std::string& stage, double done, double total) {
-    if (progress) progress(stage, done, total);
-  };
-  ScenarioResult result;
-
-  // Every world, `jobs` at a time: its map and its drives. One world shows its stages; several
-  // show one bar over all their recordings and map builds.
   const size_t world_count = scenario.world_seeds.size();
   std::vector<PreparedWorld> prepared(world_count);
   std::vector<double> units_done(world_count, 0.0);
@@ -283,20 +281,20 @@ ScenarioResult RunScenario(const LoadedScenario& scenario, io::OutputDirectory& 
       }
     });
   });
-  for (const PreparedWorld& p : prepared) {
-    result.worlds.push_back({p.world_seed, p.map_json});
-    for (const DriveSummary& d : p.drive_summaries) {
-      result.drive_m += d.distance_m;
-      result.drives.push_back(d);
-    }
-  }
+  return prepared;
+}
 
-  // Every drive at every fraction and seed, `jobs` at a time; results in a fixed order.
+// Every drive of the prepared worlds at every fraction and seed, `jobs` at a time: the runs in
+// a fixed order into `result`, their trajectory, health and errors files into `out`.
+void LocalizeDrives(const LoadedScenario& scenario, const std::vector<PreparedWorld>& prepared, io::OutputDirectory& out,
+                    int jobs, const Report& report, ScenarioResult& result) {
+  const ScenarioSpec& s = scenario.spec;
   struct RunInput {
     const PreparedWorld* world;
     std::filesystem::path log;
   };
   std::vector<RunInput> inputs;
+  const size_t first = result.runs.size();
   for (const PreparedWorld& p : prepared)
     for (const auto& [name, file] : p.drives)
       for (double f : s.localization.landmark_fractions)
@@ -304,10 +302,11 @@ ScenarioResult RunScenario(const LoadedScenario& scenario, io::OutputDirectory& 
           result.runs.push_back({p.world_seed, name, f, seed, {}, {}, {}});
           inputs.push_back({&p, file});
         }
-  std::vector<std::string> tums(result.runs.size()), healths(result.runs.size()), errors(result.runs.size());
+  const size_t count = inputs.size();
+  std::vector<std::string> tums(count), healths(count), errors(count);
   std::atomic<size_t> done{0};
-  RunInParallel(result.runs.size(), jobs, [&](size_t k) {
-    ScenarioRun& run = result.runs[k];
+  RunInParallel(count, jobs, [&](size_t k) {
+    ScenarioRun& run = result.runs[first + k];
     LocalizeOptions o;
     o.log_file = inputs[k].log;
     o.map_dir = scenario.file;  // named in messages
@@ -323,18 +322,38 @@ ScenarioResult RunScenario(const LoadedScenario& scenario, io::OutputDirectory& 
     tums[k] = TrajectoryTum(r.trajectory);
     healths[k] = HealthCsv(r.trajectory);
     errors[k] = ErrorsCsv(r.trajectory, r.true_pose);
-    report("localize", static_cast<double>(++done), static_cast<double>(result.runs.size()));
+    report("localize", static_cast<double>(++done), static_cast<double>(count));
   });
-  for (size_t k = 0; k < result.runs.size(); ++k) {
-    const ScenarioRun& run = result.runs[k];
+  for (size_t k = 0; k < count; ++k) {
+    const ScenarioRun& run = result.runs[first + k];
     const std::string dir =
         fmt::format("{}runs/{}_{}_s{}/", WorldFolder(run.world_seed), run.drive, FractionName(run.landmark_fraction), run.seed);
     out.Add(dir + "trajectory.tum", tums[k]);
     out.Add(dir + "health.csv", healths[k]);
     out.Add(dir + "errors.csv", errors[k]);
   }
+}
 
+}  // namespace
+
+ScenarioResult RunScenario(const LoadedScenario& scenario, io::OutputDirectory& out, int jobs,
+                           const ScenarioProgress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Report report = [&](const std::string& stage, double done, double total) {
+    if (progress) progress(stage, done, total);
+  };
+  ScenarioResult result;
+  const std::vector<PreparedWorld> prepared = PrepareWorlds(scenario, out, jobs, report);
+  for (const PreparedWorld& p : prepared) {
+    result.worlds.push_back({p.world_seed, p.map_json});
+    for (const DriveSummary& d : p.drive_summaries) {
+      result.drive_m += d.distance_m;
+      result.drives.push_back(d);
+    }
+  }
+  LocalizeDrives(scenario, prepared, out, jobs, report, result);
   // Per world and fraction, and per fraction over the worlds, pooled over drives and seeds.
+  const ScenarioSpec& s = scenario.spec;
   for (uint64_t w : scenario.world_seeds)
     for (double f : s.localization.landmark_fractions) result.by_world_fraction.push_back(Summarize(result.runs, f, w));
   for (double f : s.localization.landmark_fractions) result.by_fraction.push_back(Summarize(result.runs, f, std::nullopt));
