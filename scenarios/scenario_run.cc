@@ -57,11 +57,8 @@ mapping::GroundTruth TruthOf(const worlds::World& world) {
 void ScoreGpsAlone(const std::filesystem::path& log_file, const MapFrame& frame, DriveSummary* drive) {
   const io::LogReader log(log_file);
   if (!log.FindStream("gps") || !log.FindStream("ground_truth")) return;
+  drive->truth_xy = mapping::TruePath(log);
   const std::vector<msgs::PoseStamped> truth = log.Read<msgs::PoseStamped>("ground_truth");
-  for (const msgs::PoseStamped& p : truth) {
-    const Eigen::Vector2d xy = p.parent_from_child.translation().head<2>();
-    if (drive->truth_xy.empty() || (xy - drive->truth_xy.back()).norm() >= 0.5) drive->truth_xy.push_back(xy);
-  }
   for (const msgs::GpsFix& fix : log.Read<msgs::GpsFix>("gps")) {
     if (!fix.valid) continue;
     const auto it = std::lower_bound(truth.begin(), truth.end(), fix.stamp,
