@@ -31,8 +31,7 @@ Rigid3d PoseAt(const std::vector<msgs::PoseStamped>& truth, Time t) {
   const msgs::PoseStamped& b = *it;
   const msgs::PoseStamped& a = *(it - 1);
   const double u = (t - a.stamp).seconds() / std::max(1e-9, (b.stamp - a.stamp).seconds());
-  return Rigid3d(a.parent_from_child.translation() * (1 - u) + b.parent_from_child.translation() * u,
-                 a.parent_from_child.rotation().slerp(u, b.parent_from_child.rotation()));
+  return Interpolate(a.parent_from_child, b.parent_from_child, u);
 }
 
 double ServoAt(const std::vector<msgs::ServoAngle>& servo, Time t) {

@@ -11,10 +11,6 @@ namespace {
 // Groups a lidar sees (worlds/scene_geom.h): ground, landmarks, structure, pedestrians, crowns.
 constexpr mjtByte kLidarGroups[mjNGROUP] = {1, 1, 1, 1, 1, 0};
 
-Rigid3d Interpolate(const Rigid3d& a, const Rigid3d& b, double u) {
-  return Rigid3d(a.translation() + (b.translation() - a.translation()) * u, a.rotation().slerp(u, b.rotation()));
-}
-
 }  // namespace
 
 std::vector<float> GeomAlbedos(const mjModel* m) {

@@ -83,4 +83,9 @@ class Rigid3d {
   Eigen::Quaterniond rotation_ = Eigen::Quaterniond::Identity();
 };
 
+// The pose a fraction u of the way from a to b: the translation linearly, the rotation by slerp.
+inline Rigid3d Interpolate(const Rigid3d& a, const Rigid3d& b, double u) {
+  return Rigid3d(a.translation() + (b.translation() - a.translation()) * u, a.rotation().slerp(u, b.rotation()));
+}
+
 }  // namespace sws

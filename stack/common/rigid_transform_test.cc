@@ -29,4 +29,14 @@ TEST(Rigid3d, ComposeAndInverse) {
   EXPECT_NEAR(Rigid3d::FromRollPitchYaw({0, 0, 0}, 0, 0, 0.7).Yaw(), 0.7, 1e-12);
 }
 
+// A quarter of the way from yaw 0 at the origin to yaw 1.2 rad at (4, -8, 2): yaw 0.3 at (1, -2, 0.5).
+TEST(Rigid3d, InterpolateMovesLinearlyAndTurnsAtAConstantRate) {
+  const Rigid3d a = Rigid3d::Identity(), b = Rigid3d::FromRollPitchYaw({4, -8, 2}, 0, 0, 1.2);
+  const Rigid3d q = Interpolate(a, b, 0.25);
+  EXPECT_TRUE(q.translation().isApprox(Eigen::Vector3d(1, -2, 0.5), 1e-12));
+  EXPECT_NEAR(q.Yaw(), 0.3, 1e-12);
+  EXPECT_TRUE(Interpolate(a, b, 1.0).translation().isApprox(b.translation(), 1e-12));
+  EXPECT_NEAR(Interpolate(a, b, 1.0).Yaw(), 1.2, 1e-12);
+}
+
 }  // namespace sws

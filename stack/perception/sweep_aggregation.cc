@@ -89,7 +89,6 @@ std::vector<msgs::PointCloud> SweepAggregator::Drain() {
     }
     // Register every return: the odometry between the first and last beam, the tilt per beam.
     const Rigid3d odom_first = odometry_(first), odom_last = odometry_(last);
-    const Eigen::Quaterniond q_first = odom_first.rotation(), q_last = odom_last.rotation();
     for (size_t i = 0; i < n; ++i) {
       const float r = scan.ranges_m[i];
       if (!std::isfinite(r) || r < scan.range_min_m || r > config_.max_range_m) continue;
@@ -99,8 +98,7 @@ std::vector<msgs::PointCloud> SweepAggregator::Drain() {
       const double a = scan.BeamAngle(i);
       const Eigen::Vector3d in_lidar =
           Eigen::AngleAxisd(-tilt, Eigen::Vector3d::UnitY()) * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);
-      const Rigid3d odom_from_base(odom_first.translation() + f * (odom_last.translation() - odom_first.translation()),
-                                   q_first.slerp(f, q_last));
+      const Rigid3d odom_from_base = Interpolate(odom_first, odom_last, f);
       points_odom_.push_back(odom_from_base * (base_from_lidar_ * in_lidar));
     }
     ++scans_;
