@@ -68,6 +68,9 @@ std::vector<Eigen::Vector2d> OffsetPolygon(const std::vector<Eigen::Vector2d>& p
 }
 
 void PlacePedestrians(World& world, RandomStream& random) {
+  // A standing person's least distance from the loop's drive line: the route driver's dodge
+  // (up to 0.7 m) then passes on one side (lehigh_loop's placement beside the path keeps 0.6-1.2).
+  constexpr double kLoopPassageM = 0.6;
   const PedestriansSpec& spec = world.spec.pedestrians;
   const bool on_loop = world.spec.poles.placement == "loop";
   const double half_path = world.spec.loop.polygon_m.empty() ? 0.0 : world.spec.loop.path_width_m / 2;
@@ -94,6 +97,9 @@ void PlacePedestrians(World& world, RandomStream& random) {
       const CurbSide& c = world.curb_sides[random.UniformInt(0, world.curb_sides.size() - 1)];
       xy = c.start + c.Direction() * random.Uniform(0.0, c.Length()) +
            c.inward * random.Uniform(1.0, world.spec.grid.sidewalk_width_m - 0.3);
+      // Anywhere across the sidewalk but on the loop's drive line: two people standing on it with
+      // a pole beside them left city world 1006's trike no way past.
+      if (!world.loop.empty() && world.NearestOnLoop(xy).second < kLoopPassageM) continue;
     }
     if (!Clear(world, xy, p.radius_m)) continue;
     p.path = {xy};

@@ -141,6 +141,23 @@ TEST(WorldGenerator, PolesStandOnSidewalksClearOfBuildingsStreetsAndEachOther) {
   }
 }
 
+// A standing person stands at least 0.6 m off the loop's drive line, where the route driver's
+// dodge gets past: on the line itself, two of them with a pole beside them blocked city world
+// 1006's lap for good.
+TEST(WorldGenerator, StandingPedestriansLeaveTheLoopsDriveLineFree) {
+  for (const char* name : {"lehigh_loop", "second_block", "tiny", "city"}) {
+    for (uint64_t seed : {1, 1006, 1007}) {
+      SCOPED_TRACE(std::string(name) + " seed " + std::to_string(seed));
+      const World w = Generate(name, seed);
+      ASSERT_FALSE(w.loop.empty());
+      for (const Pedestrian& p : w.pedestrians) {
+        if (p.walking) continue;
+        EXPECT_GE(w.NearestOnLoop(p.path[0]).second, 0.6 - 1e-9) << "pedestrian " << p.id;
+      }
+    }
+  }
+}
+
 TEST(WorldGenerator, PedestriansWalkAtTheirSpeedsAsAFunctionOfTime) {
   const World w = Generate("lehigh_loop");
   int walking = 0;
