@@ -93,7 +93,7 @@ GateVerdict CheckPoleGates(const ClusterShape& s, const PoleGateConfig& c) {
   if (l1 / std::max(std::min(l2, l3), 1e-12) <= c.min_elongation) return GateVerdict::kNotElongated;
   if (s.height_m < c.min_height_m) return GateVerdict::kTooShort;
   if (s.signature_m > c.max_signature_m) return GateVerdict::kTooWide;
-  if (c.reject_person_shaped && s.torso_band_width_m >= c.person_min_torso_width_m &&
+  if (c.reject_person_shaped && s.height_m > c.person_min_height_m && s.torso_band_width_m >= c.person_min_torso_width_m &&
       s.leg_band_width_m > 0.0 && s.leg_band_width_m <= c.person_max_leg_to_torso * s.torso_band_width_m)
     return GateVerdict::kPersonShaped;
   return GateVerdict::kPole;

@@ -22,10 +22,14 @@ struct PoleGateConfig {
   double min_elongation = 2.0;          // lambda1 / min(lambda2, lambda3) > 2 (paper)
   double min_height_m = 0.4;            // vertical extent of the cluster
   double max_signature_m = 0.4;         // no landmark is wider (section 4.3)
-  // People-shaped rejection: the torso band much wider than the legs band.
+  // People-shaped rejection: the torso band much wider than the legs band, on a cluster taller
+  // than the torso band's top. A person reaches above it; the head of a double-headed parking
+  // meter, 0.37 m wide at 1.0-1.3 m on a 0.09 m post, ends in it (city world 1003 lost a row of
+  // eight such meters; the person-shaped clusters of tuning worlds 1-10 are 1.42-1.81 m tall).
   bool reject_person_shaped = true;
   double person_min_torso_width_m = 0.30;
   double person_max_leg_to_torso = 0.7;
+  double person_min_height_m = 1.4;
 
   template <class A>
   void Visit(A& a) {
@@ -38,6 +42,7 @@ struct PoleGateConfig {
     a("reject_person_shaped", reject_person_shaped);
     a("person_min_torso_width_m", person_min_torso_width_m, {0.0, 2.0});
     a("person_max_leg_to_torso", person_max_leg_to_torso, {0.0, 1.0});
+    a("person_min_height_m", person_min_height_m, {0.0, 10.0});
   }
 };
 

@@ -65,6 +65,14 @@ TEST(PoleGates, RejectPeopleShapedClusters) {
   AddHalfSeenCylinder(meter, random, 0.0, 2.0, 0.045, 0.06, 1.0);
   AddHalfSeenCylinder(meter, random, 0.0, 2.0, 0.11, 1.0, 1.35);
   EXPECT_EQ(CheckPoleGates(DescribeCluster(meter, All(meter), {0, 0}), {}), GateVerdict::kPole);
+  // Nor is a double-headed one: a head as wide as a torso (0.37 m) that ends 1.3 m up, where a
+  // person goes on to shoulders and a head.
+  Points3 double_meter;
+  AddHalfSeenCylinder(double_meter, random, 0.0, 2.0, 0.045, 0.06, 1.0);
+  AddHalfSeenCylinder(double_meter, random, 0.0, 2.0, 0.185, 1.0, 1.3);
+  const ClusterShape double_shape = DescribeCluster(double_meter, All(double_meter), {0, 0});
+  ASSERT_GE(double_shape.torso_band_width_m, 0.30) << "as wide as a torso";
+  EXPECT_EQ(CheckPoleGates(double_shape, {}), GateVerdict::kPole);
 }
 
 TEST(PoleGates, TooFewPointsAndTooShort) {
