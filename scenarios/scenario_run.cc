@@ -57,8 +57,8 @@ mapping::GroundTruth TruthOf(const worlds::World& world) {
 void ScoreGpsAlone(const std::filesystem::path& log_file, const MapFrame& frame, DriveSummary* drive) {
   const io::LogReader log(log_file);
   if (!log.FindStream("gps") || !log.FindStream("ground_truth")) return;
-  drive->truth_xy = mapping::TruePath(log);
   const std::vector<msgs::PoseStamped> truth = log.Read<msgs::PoseStamped>("ground_truth");
+  drive->truth_xy = mapping::TruePath(truth);
   for (const msgs::GpsFix& fix : log.Read<msgs::GpsFix>("gps")) {
     if (!fix.valid) continue;
     const auto it = std::lower_bound(truth.begin(), truth.end(), fix.stamp,
@@ -282,16 +282,17 @@ std::vector<PreparedWorld> PrepareWorlds(const LoadedScenario& scenario, io::Out
 }
 
 // Every drive of the prepared worlds at every fraction and seed, `jobs` at a time: the runs in
-// a fixed order into `result`, their trajectory, health and errors files into `out`.
+// a fixed order into `result` (which has none yet), their trajectory, health and errors files
+// into `out`.
 void LocalizeDrives(const LoadedScenario& scenario, const std::vector<PreparedWorld>& prepared, io::OutputDirectory& out,
                     int jobs, const Report& report, ScenarioResult& result) {
+  SWS_CHECK(result.runs.empty(), "LocalizeDrives fills the runs of a result that has none");
   const ScenarioSpec& s = scenario.spec;
   struct RunInput {
     const PreparedWorld* world;
     std::filesystem::path log;
   };
   std::vector<RunInput> inputs;
-  const size_t first = result.runs.size();
   for (const PreparedWorld& p : prepared)
     for (const auto& [name, file] : p.drives)
       for (double f : s.localization.landmark_fractions)
@@ -303,7 +304,7 @@ void LocalizeDrives(const LoadedScenario& scenario, const std::vector<PreparedWo
   std::vector<std::string> tums(count), healths(count), errors(count);
   std::atomic<size_t> done{0};
   RunInParallel(count, jobs, [&](size_t k) {
-    ScenarioRun& run = result.runs[first + k];
+    ScenarioRun& run = result.runs[k];
     LocalizeOptions o;
     o.log_file = inputs[k].log;
     o.map_dir = scenario.file;  // named in messages
@@ -322,7 +323,7 @@ void LocalizeDrives(const LoadedScenario& scenario, const std::vector<PreparedWo
     report("localize", static_cast<double>(++done), static_cast<double>(count));
   });
   for (size_t k = 0; k < count; ++k) {
-    const ScenarioRun& run = result.runs[first + k];
+    const ScenarioRun& run = result.runs[k];
     const std::string dir =
         fmt::format("{}runs/{}_{}_s{}/", WorldFolder(run.world_seed), run.drive, FractionName(run.landmark_fraction), run.seed);
     out.Add(dir + "trajectory.tum", tums[k]);

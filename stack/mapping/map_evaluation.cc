@@ -53,9 +53,13 @@ GroundTruth PolesAlong(const GroundTruth& truth, const std::vector<Eigen::Vector
 }
 
 std::vector<Eigen::Vector2d> TruePath(const io::LogReader& log) {
+  if (!log.FindStream("ground_truth")) return {};
+  return TruePath(log.Read<msgs::PoseStamped>("ground_truth"));
+}
+
+std::vector<Eigen::Vector2d> TruePath(const std::vector<msgs::PoseStamped>& truth) {
   std::vector<Eigen::Vector2d> path;
-  if (!log.FindStream("ground_truth")) return path;
-  for (const msgs::PoseStamped& p : log.Read<msgs::PoseStamped>("ground_truth")) {
+  for (const msgs::PoseStamped& p : truth) {
     const Eigen::Vector2d xy = p.parent_from_child.translation().head<2>();
     if (path.empty() || (xy - path.back()).norm() >= 0.5) path.push_back(xy);
   }

@@ -10,6 +10,7 @@
 #include "stack/io/geojson.h"
 #include "stack/io/swslog_reader.h"
 #include "stack/mapping/landmark.h"
+#include "stack/msgs/pose.h"
 
 namespace sws::mapping {
 
@@ -43,6 +44,8 @@ GroundTruth PolesAlong(const GroundTruth& truth, const std::vector<Eigen::Vector
 
 // The drive's true path, a point every 0.5 m, from a log's ground_truth stream; empty without one.
 std::vector<Eigen::Vector2d> TruePath(const io::LogReader& log);
+// The same from ground-truth poses already read, in time order.
+std::vector<Eigen::Vector2d> TruePath(const std::vector<msgs::PoseStamped>& truth);
 
 LandmarkScore ScoreLandmarks(const LandmarkMap& map, const GroundTruth& truth, double match_radius_m = 0.5);
 
