@@ -43,8 +43,17 @@ void PoleParticleFilter::Initialize(const Rigid2d& pose, const Eigen::Matrix3d& 
 }
 
 void PoleParticleFilter::Predict(double v_mps, double omega_radps, double dt_s, bool slipping) {
-  if (slipping && !slipping_)
-    for (Particle& p : particles_) p.slip_ratio = random_.Uniform(-1.0, 1.0) * config_.motion.max_slip_ratio;
+  if (slipping && !slipping_) {
+    // Each particle's slip ratio, less the set's weighted mean of them: until the sightings
+    // tell, the set's mean drives the encoders' distance.
+    double mean_ratio = 0.0;
+    for (Particle& p : particles_) {
+      p.slip_ratio = random_.Uniform(-1.0, 1.0) * config_.motion.max_slip_ratio;
+      mean_ratio += std::exp(p.log_weight) * p.slip_ratio;
+    }
+    if (config_.mean_preserving_noise)
+      for (Particle& p : particles_) p.slip_ratio -= mean_ratio;
+  }
   slipping_ = slipping;
   odometry_ = DriveArc(odometry_, v_mps, omega_radps, dt_s);
   since_fix_m_ += std::abs(v_mps * dt_s);
@@ -62,11 +71,13 @@ void PoleParticleFilter::Predict(double v_mps, double omega_radps, double dt_s, 
     return;
   }
   // Each particle's noise, less the set's weighted mean of it: the spread grows as the model
-  // says, the mean moves with the odometry.
+  // says, the mean moves with the odometry. The noise is taken against the particle's own
+  // (slipped) arc, so what the sightings taught the set about a slip stays in its mean.
   Eigen::Vector3d mean_noise = Eigen::Vector3d::Zero();
   for (Particle& p : particles_) {
-    const Rigid2d free = DriveArc(p.pose, v_mps, omega_radps, dt_s);
-    p.pose = motion_.Sample(p.pose, v_mps * (slipping ? 1.0 - p.slip_ratio : 1.0), omega_radps, dt_s, random_);
+    const double v = v_mps * (slipping ? 1.0 - p.slip_ratio : 1.0);
+    const Rigid2d free = DriveArc(p.pose, v, omega_radps, dt_s);
+    p.pose = motion_.Sample(p.pose, v, omega_radps, dt_s, random_);
     mean_noise += std::exp(p.log_weight) *
                   Eigen::Vector3d(p.pose.translation().x() - free.translation().x(), p.pose.translation().y() - free.translation().y(),
                                   WrapAngle(p.pose.rotation() - free.rotation()));

@@ -39,12 +39,15 @@ struct DriveResult {
 // 1 cm noise, seen from the true pose in the true world. The filter starts `start_error` off.
 // At step jump_step the chair is moved by `jump` (in its own frame) without the odometry knowing:
 // a wheel slip the encoders and the gyro both miss. `visible` (step, index in truth) can hide poles.
-// `speed` (step) can replace the 1 m/s, turn_noise_radps the odometry's 0.01 rad/s.
+// `speed` (step) can replace the 1 m/s, turn_noise_radps the odometry's 0.01 rad/s. `slip` (step)
+// is the part of the odometry's distance the chair really drives; below 1 the odometry says it
+// slips (WheelGyroOdometry's flag), as a wheel spinning on a curb lip does.
 using Visibility = std::function<bool(int step, size_t index)>;
 using Speed = std::function<double(int step)>;
 DriveResult Drive(const std::vector<MapLandmark>& truth, const LandmarkGrid& map, const Rigid2d& start_error, uint64_t seed,
                   const PoleParticleFilterConfig& config = {}, int jump_step = -1, const Rigid2d& jump = Rigid2d(),
-                  const Visibility& visible = nullptr, const Speed& speed = nullptr, double turn_noise_radps = 0.01) {
+                  const Visibility& visible = nullptr, const Speed& speed = nullptr, double turn_noise_radps = 0.01,
+                  const Speed& slip = nullptr) {
   RandomStream world(seed, "world");
   PoleParticleFilter filter(map, config, RandomStream(seed, "filter"));
   Rigid2d pose(0.0, 0.0, 0.0);
@@ -52,10 +55,10 @@ DriveResult Drive(const std::vector<MapLandmark>& truth, const LandmarkGrid& map
   DriveResult run;
   const double dt = 0.1;
   for (int k = 0; k < 400; ++k) {
-    const double v = speed ? speed(k) : 1.0, w = 0.05 * std::sin(k * dt / 4.0);
-    pose = DriveArc(pose, v, w, dt);
+    const double v = speed ? speed(k) : 1.0, w = 0.05 * std::sin(k * dt / 4.0), driven = slip ? slip(k) : 1.0;
+    pose = DriveArc(pose, v * driven, w, dt);
     if (k == jump_step) pose = pose * jump;
-    filter.Predict(v + world.Normal(0, 0.02), w + world.Normal(0, turn_noise_radps), dt);
+    filter.Predict(v + world.Normal(0, 0.02), w + world.Normal(0, turn_noise_radps), dt, driven < 1.0);
     std::vector<PoleMeasurement> seen;
     for (size_t i = 0; i < truth.size(); ++i) {
       if (visible && !visible(k, i)) continue;
@@ -110,6 +113,22 @@ TEST(PoleParticleFilter, ReanchorsAfterAnUnnoticedSlipOfOneAndAHalfMetres) {
   no_recovery.recovery_fraction = 0.0;
   const DriveResult stuck = Drive(truth, map, Rigid2d(), 64, no_recovery, 150, Rigid2d(1.5, 0.0, 0.0));
   EXPECT_GT(stuck.position_error_m.back(), 0.8) << "without re-anchoring the filter should stay off";
+}
+
+// For 8 s the wheels spin on a curb lip: the chair drives 40 % of what the encoders count, and
+// the odometry says it slips. The sightings teach the particles that ratio; the set's mean must
+// keep it.
+TEST(PoleParticleFilter, FollowsAWheelSlipTheSightingsReveal) {
+  const std::vector<MapLandmark> truth = Sidewalk();
+  const LandmarkGrid map(truth);
+  const Speed slip = [](int step) { return step >= 150 && step < 230 ? 0.4 : 1.0; };
+  for (uint64_t seed : {66, 67, 68}) {
+    const DriveResult run = Drive(truth, map, Rigid2d(), seed, {}, -1, Rigid2d(), nullptr, nullptr, 0.01, slip);
+    const double worst = *std::max_element(run.position_error_m.begin() + 150, run.position_error_m.begin() + 240);
+    // Under 0.3 m (0.03-0.18 m; measured against the unslipped arc the noise took the learnt
+    // ratio out again, and the worst was 4.5 m on each seed).
+    EXPECT_LT(worst, 0.3) << "seed " << seed << ": worst error during the slip";
+  }
 }
 
 // An unmapped pole 1 m from a mapped one of the same radius, and for 4 s nothing else in view (a
