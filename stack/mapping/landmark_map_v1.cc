@@ -36,7 +36,7 @@ LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& input, cons
       Eigen::Vector2d(config.range_sigma_m * config.range_sigma_m, config.bearing_sigma_rad * config.bearing_sigma_rad)
           .asDiagonal();
   LandmarkMap map;
-  std::vector<double> weight;  // observations folded into each landmark's mean
+  std::vector<std::vector<const LandmarkCandidate*>> folded;  // per landmark, its candidates
   for (const LandmarkCandidate* c : candidates) {
     const Eigen::Vector2d centre = CandidateCentre(*c, config.correct_half_view_centroid);
     const Rigid2d pose = c->pose.MapFromBase2d();
@@ -44,15 +44,24 @@ LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& input, cons
     const double rho = local.norm(), phi = std::atan2(local.y(), local.x());
     const LandmarkEstimate e = LandmarkFromRangeBearing(pose, c->pose.Covariance2d(), rho, phi, q);
 
+    // Two candidates one sensor saw apart in one window are two poles however close (a parking
+    // meter 0.45 m from a lamp post).
+    const auto seen_apart = [&](const std::vector<const LandmarkCandidate*>& members) {
+      return std::any_of(members.begin(), members.end(), [&](const LandmarkCandidate* m) {
+        return m->sensor == c->sensor && m->first_window <= c->last_window && c->first_window <= m->last_window;
+      });
+    };
     Landmark* same = nullptr;
     for (Landmark& l : map)
       if ((l.position_m - e.mean).norm() < config.merge_radius_m &&
           std::abs(l.signature_m - c->signature_m) <= config.merge_max_signature_difference_m &&
-          (!same || (l.position_m - e.mean).norm() < (same->position_m - e.mean).norm()))
+          (!same || (l.position_m - e.mean).norm() < (same->position_m - e.mean).norm()) &&
+          !seen_apart(folded[static_cast<size_t>(l.id)]))
         same = &l;
     const int index = static_cast<int>(c - input.data());
     if (same) {
       if (members) (*members)[static_cast<size_t>(same->id)].push_back(index);
+      folded[static_cast<size_t>(same->id)].push_back(c);
       // Information-weighted fusion of the two sightings.
       const Eigen::Matrix2d info_a = same->covariance_m2.inverse(), info_b = e.covariance.inverse();
       const Eigen::Matrix2d cov = (info_a + info_b).inverse();
@@ -73,6 +82,7 @@ LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& input, cons
     l.height_m = c->shape.height_m;
     map.push_back(l);
     if (members) members->push_back({index});
+    folded.push_back({c});
   }
   return map;
 }

@@ -52,6 +52,8 @@ TEST(LandmarkMapV1, MergesSightingsOfOnePoleAndKeepsNeighboursApart) {
     c.pose.state << 0, 0, 0, 0, 0;
     c.pose.covariance = TrikePoseEkf::Covariance::Identity() * 0.01;
     c.sensor_xy = {0, 0};
+    c.sensor = "lidar_left";
+    c.window = c.first_window = c.last_window = static_cast<int>(100 * t);  // one pass each
     candidates.push_back(c);
   };
   add(3.0, 1.0, 1.0);
@@ -69,6 +71,30 @@ TEST(LandmarkMapV1, MergesSightingsOfOnePoleAndKeepsNeighboursApart) {
   EXPECT_EQ(map[1].observations, 1);
   // Fusing two sightings shrinks the covariance.
   EXPECT_LT(map[0].covariance_m2.trace(), map[1].covariance_m2.trace());
+}
+
+// A parking meter (its head as wide as a lamp post) 0.45 m from a lamp post: one lidar saw them
+// apart in the windows 261-262 and 262-263, so they are two landmarks. The same two candidates
+// from windows that share no scan (the loop's two ends) are one pole seen twice.
+TEST(LandmarkMapV1, KeepsApartTwoPolesOneLidarSawApartInOneWindow) {
+  const auto candidate = [](double x, int first_window, int last_window) {
+    LandmarkCandidate c;
+    c.centroid_m = {x, 2.0, 0.8};
+    c.signature_m = 0.105;
+    c.pose.state << 0, 0, 0, 0, 0;
+    c.pose.covariance = TrikePoseEkf::Covariance::Identity() * 0.01;
+    c.sensor = "lidar_right";
+    c.window = c.first_window = first_window;
+    c.last_window = last_window;
+    return c;
+  };
+  LandmarkMapV1Config config;
+  config.correct_half_view_centroid = false;
+  const LandmarkMap apart = BuildLandmarkMapV1({candidate(10.0, 261, 262), candidate(10.45, 262, 263)}, config);
+  ASSERT_EQ(apart.size(), 2u);
+  EXPECT_NEAR(apart[0].position_m.x(), 10.0, 1e-6);
+  EXPECT_NEAR(apart[1].position_m.x(), 10.45, 1e-6);
+  EXPECT_EQ(BuildLandmarkMapV1({candidate(10.0, 261, 262), candidate(10.2, 900, 901)}, config).size(), 1u);
 }
 
 TEST(LandmarkMapV1, HalfViewCorrectionMovesTheCentroidToTheAxis) {

@@ -261,12 +261,14 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const 
       c.pose = pose;
       c.sensor_xy = sensor_xy;
       c.sensor = stream;
-      c.window = window_index;
+      c.window = c.first_window = c.last_window = window_index;
       // A candidate already found in the previous, overlapping window is the same landmark:
       // keep the view with more points.
       for (auto it = candidates.rbegin(); it != candidates.rend() && it->window >= window_index - 1; ++it) {
         if ((it->centroid_m.head<2>() - c.centroid_m.head<2>()).norm() < config.duplicate_radius_m) {
+          c.first_window = it->first_window;
           if (c.shape.points > it->shape.points) *it = c;
+          it->last_window = window_index;
           ++stats.duplicates;
           return verdict;
         }

@@ -104,7 +104,10 @@ struct LandmarkCandidate {
   PoseSample pose;             // the trike when the cluster was scanned (its middle point's time)
   Eigen::Vector2d sensor_xy = Eigen::Vector2d::Zero();  // where the lidar was then (map frame)
   std::string sensor;
-  int window = 0;
+  int window = 0;  // of the view kept
+  // The windows this sensor saw it in, first to last (overlapping windows' duplicates): two
+  // candidates of one sensor whose spans overlap were apart in one window, so two poles.
+  int first_window = 0, last_window = 0;
 };
 
 // Every cluster of every window with its verdict, for `sws map build --trace` (clusters.geojson).
