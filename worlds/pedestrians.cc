@@ -97,10 +97,11 @@ void PlacePedestrians(World& world, RandomStream& random) {
       const CurbSide& c = world.curb_sides[random.UniformInt(0, world.curb_sides.size() - 1)];
       xy = c.start + c.Direction() * random.Uniform(0.0, c.Length()) +
            c.inward * random.Uniform(1.0, world.spec.grid.sidewalk_width_m - 0.3);
-      // Anywhere across the sidewalk but on the loop's drive line: two people standing on it with
-      // a pole beside them left city world 1006's trike no way past.
-      if (!world.loop.empty() && world.NearestOnLoop(xy).second < kLoopPassageM) continue;
     }
+    // Anywhere but on the loop's drive line: two people standing on it with a pole beside them
+    // left city world 1006's trike no way past; one placed beside the path just before a corner
+    // stood 0.3 m from the path after it (lehigh_loop world 28).
+    if (!world.loop.empty() && world.NearestOnLoop(xy).second < kLoopPassageM) continue;
     if (!Clear(world, xy, p.radius_m)) continue;
     p.path = {xy};
     world.pedestrians.push_back(p);

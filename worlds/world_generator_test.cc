@@ -146,7 +146,9 @@ TEST(WorldGenerator, PolesStandOnSidewalksClearOfBuildingsStreetsAndEachOther) {
 // 1006's lap for good.
 TEST(WorldGenerator, StandingPedestriansLeaveTheLoopsDriveLineFree) {
   for (const char* name : {"lehigh_loop", "second_block", "tiny", "city"}) {
-    for (uint64_t seed : {1, 1006, 1007}) {
+    // 6 and 28: a person placed beside lehigh_loop's path just before a corner stood 0.3 m from
+    // the path after it.
+    for (uint64_t seed : {1, 6, 28, 1006, 1007}) {
       SCOPED_TRACE(std::string(name) + " seed " + std::to_string(seed));
       const World w = Generate(name, seed);
       ASSERT_FALSE(w.loop.empty());
