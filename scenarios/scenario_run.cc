@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <functional>
@@ -84,6 +85,7 @@ struct PreparedWorld {
   nlohmann::ordered_json map_json;
   std::vector<std::pair<std::string, std::filesystem::path>> drives;  // name, log
   std::vector<DriveSummary> drive_summaries;
+  std::string error;  // the world failed (a drive that never finished, a map that could not be built)
 };
 
 // One world: its files, the map, the false landmarks and the chair's drives, staged under
@@ -232,6 +234,10 @@ std::string MapTable(const std::vector<ScenarioWorldResult>& worlds) {
   std::string t = "\n| world seed | map | landmarks | recall | precision | false positives | mean error | max error | self-check |\n";
   t += "|---|---|---|---|---|---|---|---|---|\n";
   for (const ScenarioWorldResult& w : worlds) {
+    if (!w.error.empty()) {
+      t += fmt::format("| {} | FAILED: {} | | | | | | | |\n", w.world_seed, w.error);
+      continue;
+    }
     const int false_landmarks = w.map.value("false_landmarks", 0);
     t += fmt::format("| {} | {} | {}{} |", w.world_seed, w.map["source"].get<std::string>(), w.map["landmarks"].get<int>(),
                      false_landmarks > 0 ? fmt::format(" + {} false", false_landmarks) : "");
@@ -265,8 +271,8 @@ std::vector<PreparedWorld> PrepareWorlds(const LoadedScenario& scenario, io::Out
   std::vector<PreparedWorld> prepared(world_count);
   std::vector<double> units_done(world_count, 0.0);
   const double units_total = PrepareUnits(s) * static_cast<double>(world_count);
-  RunInParallel(world_count, jobs, [&](size_t w) {
-    prepared[w] = PrepareWorld(scenario, scenario.world_seeds[w], out, [&](const std::string& stage, double units) {
+  const auto progress = [&](size_t w) {
+    return [&, w](const std::string& stage, double units) {
       const std::lock_guard lock(mutex);
       units_done[w] = units;
       double sum = 0;
@@ -276,8 +282,21 @@ std::vector<PreparedWorld> PrepareWorlds(const LoadedScenario& scenario, io::Out
       } else {
         report(fmt::format("record and map {} worlds", world_count), sum, units_total);
       }
-    });
+    };
+  };
+  // A world that fails is reported and the others go on: one trike lap that never ends should
+  // not cost a batch its other worlds.
+  RunInParallel(world_count, jobs, [&](size_t w) {
+    try {
+      prepared[w] = PrepareWorld(scenario, scenario.world_seeds[w], out, progress(w));
+    } catch (const std::exception& e) {
+      prepared[w] = {};
+      prepared[w].world_seed = scenario.world_seeds[w];
+      prepared[w].error = e.what();
+    }
   });
+  if (std::all_of(prepared.begin(), prepared.end(), [](const PreparedWorld& p) { return !p.error.empty(); }))
+    throw InputError(world_count == 1 ? prepared[0].error : fmt::format("every world failed; the first: {}", prepared[0].error));
   return prepared;
 }
 
@@ -343,7 +362,7 @@ ScenarioResult RunScenario(const LoadedScenario& scenario, io::OutputDirectory& 
   ScenarioResult result;
   const std::vector<PreparedWorld> prepared = PrepareWorlds(scenario, out, jobs, report);
   for (const PreparedWorld& p : prepared) {
-    result.worlds.push_back({p.world_seed, p.map_json});
+    result.worlds.push_back({p.world_seed, p.map_json, p.error});
     for (const DriveSummary& d : p.drive_summaries) {
       result.drive_m += d.distance_m;
       result.drives.push_back(d);
@@ -352,8 +371,9 @@ ScenarioResult RunScenario(const LoadedScenario& scenario, io::OutputDirectory& 
   LocalizeDrives(scenario, prepared, out, jobs, report, result);
   // Per world and fraction, and per fraction over the worlds, pooled over drives and seeds.
   const ScenarioSpec& s = scenario.spec;
-  for (uint64_t w : scenario.world_seeds)
-    for (double f : s.localization.landmark_fractions) result.by_world_fraction.push_back(Summarize(result.runs, f, w));
+  for (const ScenarioWorldResult& w : result.worlds)
+    for (double f : s.localization.landmark_fractions)
+      if (w.error.empty()) result.by_world_fraction.push_back(Summarize(result.runs, f, w.world_seed));
   for (double f : s.localization.landmark_fractions) result.by_fraction.push_back(Summarize(result.runs, f, std::nullopt));
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
@@ -424,7 +444,9 @@ ordered_json ScenarioMetrics(const LoadedScenario& scenario, const ScenarioResul
     runs.push_back(j);
   }
   ordered_json worlds = ordered_json::array();
-  for (const ScenarioWorldResult& w : result.worlds) worlds.push_back({{"world_seed", w.world_seed}, {"map", w.map}});
+  for (const ScenarioWorldResult& w : result.worlds)
+    worlds.push_back(w.error.empty() ? ordered_json{{"world_seed", w.world_seed}, {"map", w.map}}
+                                     : ordered_json{{"world_seed", w.world_seed}, {"error", w.error}});
   ordered_json per_world = ordered_json::array(), fractions = ordered_json::array();
   for (const FractionSummary& f : result.by_world_fraction) per_world.push_back(ToJson(f));
   for (const FractionSummary& f : result.by_fraction) fractions.push_back(ToJson(f));

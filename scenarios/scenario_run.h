@@ -57,6 +57,7 @@ struct DriveSummary {
 struct ScenarioWorldResult {
   uint64_t world_seed = 0;
   nlohmann::ordered_json map;
+  std::string error;  // why the world could not be prepared (its recording or map failed); empty: it ran
 };
 
 struct ScenarioResult {

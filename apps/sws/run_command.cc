@@ -86,7 +86,7 @@ void Run(const RunCommandOptions& o) {
   const scenarios::LoadedScenario scenario =
       scenarios::LoadScenario(o.scenario_file, o.world_seeds.empty() ? std::vector<uint64_t>{} : ParseSeedList(o.world_seeds, "--world-seeds"),
                               o.world_spec);
-  io::OutputDirectory out(o.out_dir);  // nothing appears in DIR unless the whole scenario ran
+  io::OutputDirectory out(o.out_dir);  // nothing appears in DIR unless the scenario ran (a world may have failed)
   scenarios::ScenarioResult r;
   {
     std::unique_ptr<ProgressBar> bar;
@@ -116,6 +116,14 @@ void Run(const RunCommandOptions& o) {
   }
   std::printf("-> %s/ (metrics.json, table.md, one_d_error_boxplot.png; per world world_seed_N/ with map/, drives/ with a picture of each, runs/) in %.0f s\n",
               o.out_dir.c_str(), r.wall_s);
+  int failed = 0;
+  for (const scenarios::ScenarioWorldResult& w : r.worlds)
+    if (!w.error.empty()) std::fprintf(stderr, "error: world seed %llu failed: %s\n", static_cast<unsigned long long>(w.world_seed), w.error.c_str()), ++failed;
+  if (failed > 0) {
+    std::fprintf(stderr, "error: %d of %zu worlds failed (table.md and metrics.json name them; the others' results are in %s); exit status 1\n",
+                 failed, r.worlds.size(), o.out_dir.c_str());
+    throw ExitStatus{1};
+  }
 }
 
 }  // namespace
@@ -124,7 +132,7 @@ void AddRunCommand(CLI::App& app) {
   auto o = std::make_shared<RunCommandOptions>();
   CLI::App* c = app.add_subcommand("run", "Run a scenario: world, map, the chair's drives, localization at each landmark fraction");
   c->add_option("scenario", o->scenario_file, "Scenario YAML (scenarios/*.yaml; docs/scenarios.md)")->required();
-  c->add_option("--out", o->out_dir, "Output folder (written only when the whole scenario ran)")->required();
+  c->add_option("--out", o->out_dir, "Output folder (written when the scenario ran; a world that failed is named there, and the exit status is 1)")->required();
   c->add_option("--world", o->world_spec, "World spec to run in, replacing the file's world.spec: a shipped world's name or a YAML file");
   c->add_option("--world-seeds", o->world_seeds,
                 "World seeds to run in, replacing the file's world.seeds: a list (1,2,5) or a range (1001-1010)");

@@ -69,6 +69,26 @@ mapped=$(count "$w1/world/landmarks.geojson") driven=$(count "$w1/world_driven/l
 grep -q '"bagged": *true' "$w1/world/landmarks.geojson" || fail "the mapped world should have its bagged meter"
 grep -q '"bagged": *true' "$w1/world_driven/landmarks.geojson" && fail "the driven world's meter should be unbagged"
 
+# A world that fails does not cost the batch the others: tiny world seed 2 has 18 trees, too few
+# to cut 19 (seed 1 has 20). World 1's results are written, world 2 is named as failed in the
+# table, metrics.json and on stderr, and the exit status is 1.
+cat >"$tmp/one_fails.yaml" <<'YAML'
+name: one_fails
+world: {spec: tiny, seeds: [1, 2]}
+map: {source: ground_truth}
+drive: {route: "1:2", seed: 3, world_changes: {removed_trees: 19}}
+localization: {landmark_fractions: [1.0], seeds: [1]}
+YAML
+"$sws" run "$tmp/one_fails.yaml" --out "$tmp/one_fails" >"$tmp/one_fails.txt" 2>&1
+status=$?
+[ "$status" -eq 1 ] || fail "one world failing: exit status $status, expected 1: $(cat "$tmp/one_fails.txt")"
+grep -q "error: world seed 2 failed: .*removed_trees" "$tmp/one_fails.txt" || fail "stderr does not name the failed world: $(cat "$tmp/one_fails.txt")"
+grep -q "1 of 2 worlds failed" "$tmp/one_fails.txt" || fail "stderr does not count the failed worlds"
+grep -q "^| 2 | FAILED: .*removed_trees" "$tmp/one_fails/table.md" || fail "table.md does not name world 2 as failed: $(cat "$tmp/one_fails/table.md")"
+grep -q "^| 1 | 100 % | 1 |" "$tmp/one_fails/table.md" || fail "table.md lacks world 1's row"
+grep -q '"error": ".*removed_trees' "$tmp/one_fails/metrics.json" || fail "metrics.json does not give world 2's error"
+test -s "$tmp/one_fails/world_seed_1/runs/drive_1_forward_f100_s1/trajectory.tum" || fail "world 1's run was not written"
+
 bad() {  # name, pattern, yaml
   printf '%s\n' "$3" >"$tmp/bad.yaml"
   expect_error "$1" "$tmp/bad_out" "$2" run "$tmp/bad.yaml" --out "$tmp/bad_out"
