@@ -79,8 +79,9 @@ RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, 
   int64_t ticks = 0;
   while (!driver.done()) {
     if (backend.Now().seconds() > o.max_sim_s) {
-      throw InputError(fmt::format("{} on route '{}' in {} (world seed {}, run seed {}): the drive did not finish within {} s of simulated time (stuck at {:.1f} of {:.1f} m)",
-                                   robot.name, o.route, o.world_file.string(), world.seed, o.seed, o.max_sim_s, driver.progress_m(), driver.total_m()));
+      throw InputError(fmt::format("{} on route '{}' in {} (world seed {}, run seed {}): the drive did not finish within {} s of simulated time (stuck at {:.1f} of {:.1f} m, {})",
+                                   robot.name, o.route, o.world_file.string(), world.seed, o.seed, o.max_sim_s, driver.progress_m(), driver.total_m(),
+                                   driver.Describe(backend.simulation().MapFromBase(), backend.Now())));
     }
     const Rigid3d pose = backend.simulation().MapFromBase();
     backend.Base()->Send(driver.Command(pose, backend.Now(), control_period.seconds()));

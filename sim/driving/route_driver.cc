@@ -462,4 +462,23 @@ msgs::VelocityCommand RouteDriver::Command(const Rigid3d& map_from_base, Time t,
   return cmd;
 }
 
+std::string RouteDriver::Describe(const Rigid3d& map_from_base, Time t) const {
+  const Eigen::Vector2d xy = map_from_base.translation().head<2>();
+  const Rigid2d pose(xy, map_from_base.Yaw());
+  std::string out = fmt::format("at ({:.2f}, {:.2f}), {:.2f} m off the path, recovery level {} after {} recoveries{}{}", xy.x(),
+                                xy.y(), cross_track_, level_, recoveries_, waiting_ ? ", waiting for a pedestrian" : "",
+                                checked_ ? ", held by the footprint check" : "");
+  if (!world_) return out;
+  const Nearby near = SceneryNear(xy, t.seconds(), 2.0);
+  std::vector<std::pair<double, std::string>> things;
+  for (const worlds::FootprintCircle& c : near.circles)
+    things.push_back({std::max(0.0, FootprintDistance(pose, robot_, c.center) - c.radius_m), c.name});
+  for (const worlds::AlignedBox2d& b : near.boxes) things.push_back({FootprintDistance(pose, robot_, b), "a building"});
+  for (const Wall& w : near.walls) things.push_back({FootprintDistance(pose, robot_, w.a, w.b), "a fence or shop window"});
+  std::sort(things.begin(), things.end());
+  for (size_t k = 0; k < things.size() && k < 4; ++k)
+    out += fmt::format("{} {} {:.2f} m from the footprint", k == 0 ? "; nearest:" : ",", things[k].second, things[k].first);
+  return out;
+}
+
 }  // namespace sws::sim

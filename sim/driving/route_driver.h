@@ -121,6 +121,9 @@ class RouteDriver {
   int recovery_level() const { return level_; }            // 0 normal, up to kMaxLevel
   bool waiting() const { return waiting_; }                // stopped for a pedestrian at the last call
   bool checked() const { return checked_; }                // the footprint check changed the last command
+  // Where the driver is and why it may not get on, for an error message: its place on the path,
+  // recovery level, whether it waits, and the nearest scenery with its clearance from the footprint.
+  std::string Describe(const Rigid3d& map_from_base, Time t) const;
 
   static constexpr int kMaxLevel = 3;
 

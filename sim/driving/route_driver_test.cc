@@ -85,6 +85,28 @@ TEST(RouteDriver, SteersAroundAPoleStandingOnThePath) {
   EXPECT_EQ(contacts_with_post(&w), 0) << "a driver who sees it passes it";
 }
 
+// The driver's account of itself, for the error of a drive that never ends: where it is, and the
+// nearest scenery with its clearance (a lamp post on the path 0.8 m ahead of the chair's centre).
+TEST(RouteDriver, DescribesWhereItIsAndWhatIsNear) {
+  worlds::World w = World("tiny");
+  worlds::Pole post;
+  post.id = static_cast<int>(w.poles.size());
+  post.type = worlds::PoleType::kLampPost;
+  post.position = w.LoopPoint(12.0);
+  post.radius_m = 0.1;
+  post.height_m = 5;
+  w.poles.push_back(post);
+  const robot::RobotSpec chair = robot::LoadRobotSpec(robot::RobotSpecPath("wheelchair"));
+  RouteDriver driver(LoopPath(w, 1, false), RouteDriverConfig{}, RandomStream(4, "driver"), &w, DrivenRobotOf(chair.base));
+  const Eigen::Vector2d at = w.LoopPoint(11.2), t = w.LoopTangent(11.2);
+  const Rigid3d pose = Rigid3d::FromRollPitchYaw(Eigen::Vector3d(at.x(), at.y(), 0.0), 0, 0, std::atan2(t.y(), t.x()));
+  driver.Command(pose, Time::FromSeconds(1.0), 0.02);
+  const std::string text = driver.Describe(pose, Time::FromSeconds(1.0));
+  EXPECT_NE(text.find(fmt::format("at ({:.2f}, {:.2f})", at.x(), at.y())), std::string::npos) << text;
+  EXPECT_NE(text.find(fmt::format("nearest: pole {}", post.id)), std::string::npos) << text;
+  EXPECT_NE(text.find("m from the footprint"), std::string::npos) << text;
+}
+
 // A parking meter just off the path before every corner of the loop: the driver dodges to the inside
 // of the corner. The trike (a steered front wheel, 1.7 m turning radius, tips easily) must neither
 // carry the dodge round the corner nor speed up in the middle of the turn: it swung wide over the
