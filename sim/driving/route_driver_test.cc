@@ -32,6 +32,19 @@ std::pair<double, double> DriveToEnd(const worlds::World& w, const std::string& 
   return {worst, sim.time().seconds()};
 }
 
+// The tiny world with a lamp post (r 0.1 m) on its loop path `s_m` from the start; *id is its id.
+worlds::World TinyWithAPostOnThePath(double s_m, int* id) {
+  worlds::World w = World("tiny");
+  worlds::Pole post;
+  post.id = *id = static_cast<int>(w.poles.size());
+  post.type = worlds::PoleType::kLampPost;
+  post.position = w.LoopPoint(s_m);
+  post.radius_m = 0.1;
+  post.height_m = 5;
+  w.poles.push_back(post);
+  return w;
+}
+
 }  // namespace
 
 TEST(RouteDriver, BothRobotsDriveALapOfTheTinyLoopOnTheSidewalk) {
@@ -57,15 +70,9 @@ TEST(RouteDriver, ReverseLoopAndDestinationRoutes) {
 }
 
 TEST(RouteDriver, SteersAroundAPoleStandingOnThePath) {
-  worlds::World w = World("tiny");
   // A lamp post right on the loop path, 12 m from the start.
-  worlds::Pole post;
-  post.id = static_cast<int>(w.poles.size());
-  post.type = worlds::PoleType::kLampPost;
-  post.position = w.LoopPoint(12.0);
-  post.radius_m = 0.1;
-  post.height_m = 5;
-  w.poles.push_back(post);
+  int post_id = 0;
+  const worlds::World w = TinyWithAPostOnThePath(12.0, &post_id);
   const robot::RobotSpec chair = robot::LoadRobotSpec(robot::RobotSpecPath("wheelchair"));
   auto contacts_with_post = [&](const worlds::World* seen) {
     DrivePath path = LoopPath(w, 1, false);
@@ -78,7 +85,7 @@ TEST(RouteDriver, SteersAroundAPoleStandingOnThePath) {
       monitor.Check(sim.MapFromBase(), sim.time().seconds(), sim.pedestrians());
     }
     int n = 0;
-    for (const CollisionEvent& e : monitor.events()) n += e.object.rfind("pole " + std::to_string(post.id), 0) == 0;
+    for (const CollisionEvent& e : monitor.events()) n += e.object.rfind("pole " + std::to_string(post_id), 0) == 0;
     return n;
   };
   EXPECT_EQ(contacts_with_post(nullptr), 1) << "a blind driver runs into it";
@@ -88,14 +95,8 @@ TEST(RouteDriver, SteersAroundAPoleStandingOnThePath) {
 // The driver's account of itself, for the error of a drive that never ends: where it is, and the
 // nearest scenery with its clearance (a lamp post on the path 0.8 m ahead of the chair's centre).
 TEST(RouteDriver, DescribesWhereItIsAndWhatIsNear) {
-  worlds::World w = World("tiny");
-  worlds::Pole post;
-  post.id = static_cast<int>(w.poles.size());
-  post.type = worlds::PoleType::kLampPost;
-  post.position = w.LoopPoint(12.0);
-  post.radius_m = 0.1;
-  post.height_m = 5;
-  w.poles.push_back(post);
+  int post_id = 0;
+  const worlds::World w = TinyWithAPostOnThePath(12.0, &post_id);
   const robot::RobotSpec chair = robot::LoadRobotSpec(robot::RobotSpecPath("wheelchair"));
   RouteDriver driver(LoopPath(w, 1, false), RouteDriverConfig{}, RandomStream(4, "driver"), &w, DrivenRobotOf(chair.base));
   const Eigen::Vector2d at = w.LoopPoint(11.2), t = w.LoopTangent(11.2);
@@ -103,7 +104,7 @@ TEST(RouteDriver, DescribesWhereItIsAndWhatIsNear) {
   driver.Command(pose, Time::FromSeconds(1.0), 0.02);
   const std::string text = driver.Describe(pose, Time::FromSeconds(1.0));
   EXPECT_NE(text.find(fmt::format("at ({:.2f}, {:.2f})", at.x(), at.y())), std::string::npos) << text;
-  EXPECT_NE(text.find(fmt::format("nearest: pole {}", post.id)), std::string::npos) << text;
+  EXPECT_NE(text.find(fmt::format("nearest: pole {}", post_id)), std::string::npos) << text;
   EXPECT_NE(text.find("m from the footprint"), std::string::npos) << text;
 }
 
