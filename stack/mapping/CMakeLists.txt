@@ -8,5 +8,5 @@ sws_library(stack_mapping
   DEPS stack_common stack_io stack_log stack_localization stack_perception stack_perception_2d Eigen3::Eigen nlohmann_json::nlohmann_json)
 sws_test(stack_mapping_test
   SOURCES trike_pose_ekf_test.cc ekf_slam_test.cc landmark_map_v1_test.cc pose_track_test.cc pose_landmark_graph_test.cc
-          route_generation_test.cc annotations_file_test.cc landmark_segmentation_test.cc fence_rows_test.cc
+          route_generation_test.cc annotations_file_test.cc landmark_segmentation_test.cc fence_rows_test.cc map_quality_test.cc
   DEPS stack_mapping)

@@ -78,7 +78,7 @@ MapQuality AssessMapQuality(const MapQualityEvidence& e, const MapQualityConfig&
     };
     for (const MapQualityEvidence::RefinedLandmark& l : e.landmarks) {
       if (l.last_seen_s < duration_s - config.closure_end_window_s || l.signature_m < config.closure_min_signature_m ||
-          !behind_the_start(l.position_m))
+          l.height_m < config.closure_min_height_m || !behind_the_start(l.position_m))
         continue;
       ++q.closure_poles;
       q.closure_seen += l.first_seen_s <= config.closure_start_window_s ||

@@ -36,12 +36,15 @@ struct MapQualityConfig {
   // side lidars saw in its last closure_end_window_s that stand behind it (within
   // closure_range_m and closure_half_angle_rad of straight back, the rear lidar's view) in its
   // first closure_start_window_s, and are thick enough for the rear lidar to see there
-  // (signature at least closure_min_signature_m: 4 returns 5 cm apart at 6 m), must be seen
-  // again then (by the rear lidar, or the side lidars): at least closure_min_share of them, when
-  // there are closure_min_poles.
+  // (signature at least closure_min_signature_m: 4 returns 5 cm apart at 6 m) and as thick there
+  // as the signature says (at least closure_min_height_m tall, trees and lamp posts: a parking
+  // meter's 0.12 m signature is its head, the rear lidar's plane cuts its 4-5 cm post), must be
+  // seen again then (by the rear lidar, or the side lidars): at least closure_min_share of them,
+  // when there are closure_min_poles.
   double closure_radius_m = 20.0;
   double closure_range_m = 6.0;
   double closure_min_signature_m = 0.08;
+  double closure_min_height_m = 1.7;
   double closure_half_angle_rad = 1.0;
   double closure_start_window_s = 30.0;
   double closure_end_window_s = 60.0;
@@ -59,6 +62,7 @@ struct MapQualityConfig {
     a("closure_radius_m", closure_radius_m, {0.0, 10000.0});
     a("closure_range_m", closure_range_m, {0.0, 1000.0});
     a("closure_min_signature_m", closure_min_signature_m, {0.0, 10.0});
+    a("closure_min_height_m", closure_min_height_m, {0.0, 100.0});
     a("closure_half_angle_rad", closure_half_angle_rad, {0.0, 3.1416});
     a("closure_start_window_s", closure_start_window_s, {0.0, 100000.0});
     a("closure_end_window_s", closure_end_window_s, {0.0, 100000.0});
