@@ -117,8 +117,11 @@ void Run(const RunCommandOptions& o) {
   std::printf("-> %s/ (metrics.json, table.md, one_d_error_boxplot.png; per world world_seed_N/ with map/, drives/ with a picture of each, runs/) in %.0f s\n",
               o.out_dir.c_str(), r.wall_s);
   int failed = 0;
-  for (const scenarios::ScenarioWorldResult& w : r.worlds)
-    if (!w.error.empty()) std::fprintf(stderr, "error: world seed %llu failed: %s\n", static_cast<unsigned long long>(w.world_seed), w.error.c_str()), ++failed;
+  for (const scenarios::ScenarioWorldResult& w : r.worlds) {
+    if (w.error.empty()) continue;
+    std::fprintf(stderr, "error: world seed %llu failed: %s\n", static_cast<unsigned long long>(w.world_seed), w.error.c_str());
+    ++failed;
+  }
   if (failed > 0) {
     std::fprintf(stderr, "error: %d of %zu worlds failed (table.md and metrics.json name them; the others' results are in %s); exit status 1\n",
                  failed, r.worlds.size(), o.out_dir.c_str());

@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace sws::mapping {
 
@@ -27,7 +28,6 @@ Eigen::Vector2d CandidateCentre(const LandmarkCandidate& c, bool correct_half_vi
 
 LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& input, const LandmarkMapV1Config& config,
                                std::vector<std::vector<int>>* members) {
-  if (members) members->clear();
   std::vector<const LandmarkCandidate*> candidates;
   for (const LandmarkCandidate& c : input) candidates.push_back(&c);
   std::stable_sort(candidates.begin(), candidates.end(),
@@ -36,7 +36,7 @@ LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& input, cons
       Eigen::Vector2d(config.range_sigma_m * config.range_sigma_m, config.bearing_sigma_rad * config.bearing_sigma_rad)
           .asDiagonal();
   LandmarkMap map;
-  std::vector<std::vector<const LandmarkCandidate*>> folded;  // per landmark, its candidates
+  std::vector<std::vector<int>> groups;  // per landmark, the indices in `input` of its candidates
   for (const LandmarkCandidate* c : candidates) {
     const Eigen::Vector2d centre = CandidateCentre(*c, config.correct_half_view_centroid);
     const Rigid2d pose = c->pose.MapFromBase2d();
@@ -46,9 +46,10 @@ LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& input, cons
 
     // Two candidates one sensor saw apart in one window are two poles however close (a parking
     // meter 0.45 m from a lamp post).
-    const auto seen_apart = [&](const std::vector<const LandmarkCandidate*>& members) {
-      return std::any_of(members.begin(), members.end(), [&](const LandmarkCandidate* m) {
-        return m->sensor == c->sensor && m->first_window <= c->last_window && c->first_window <= m->last_window;
+    const auto seen_apart = [&](const std::vector<int>& group) {
+      return std::any_of(group.begin(), group.end(), [&](int i) {
+        const LandmarkCandidate& m = input[static_cast<size_t>(i)];
+        return m.sensor == c->sensor && m.first_window <= c->last_window && c->first_window <= m.last_window;
       });
     };
     Landmark* same = nullptr;
@@ -56,12 +57,11 @@ LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& input, cons
       if ((l.position_m - e.mean).norm() < config.merge_radius_m &&
           std::abs(l.signature_m - c->signature_m) <= config.merge_max_signature_difference_m &&
           (!same || (l.position_m - e.mean).norm() < (same->position_m - e.mean).norm()) &&
-          !seen_apart(folded[static_cast<size_t>(l.id)]))
+          !seen_apart(groups[static_cast<size_t>(l.id)]))
         same = &l;
     const int index = static_cast<int>(c - input.data());
     if (same) {
-      if (members) (*members)[static_cast<size_t>(same->id)].push_back(index);
-      folded[static_cast<size_t>(same->id)].push_back(c);
+      groups[static_cast<size_t>(same->id)].push_back(index);
       // Information-weighted fusion of the two sightings.
       const Eigen::Matrix2d info_a = same->covariance_m2.inverse(), info_b = e.covariance.inverse();
       const Eigen::Matrix2d cov = (info_a + info_b).inverse();
@@ -81,9 +81,9 @@ LandmarkMap BuildLandmarkMapV1(const std::vector<LandmarkCandidate>& input, cons
     l.observations = 1;
     l.height_m = c->shape.height_m;
     map.push_back(l);
-    if (members) members->push_back({index});
-    folded.push_back({c});
+    groups.push_back({index});
   }
+  if (members) *members = std::move(groups);
   return map;
 }
 
