@@ -66,7 +66,10 @@ void OutputDirectory::Add(const std::string& name, std::string_view contents) {
 
 fs::path OutputDirectory::StagePath(const std::string& name) {
   SWS_CHECK(!committed_, "OutputDirectory already committed");
-  names_.push_back(name);
+  {
+    const std::lock_guard lock(names_mutex_);
+    names_.push_back(name);
+  }
   const fs::path path = staging_ / name;
   fs::create_directories(path.parent_path());  // a name may have folders: "runs/a/metrics.json"
   return path;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,7 +17,8 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
 
 // Several files that appear together. Add() stages each file in a hidden folder inside `dir`
 // (creating `dir` if needed); Commit() renames them all into `dir`. Destroying an uncommitted
-// OutputDirectory removes the staging folder and everything in it.
+// OutputDirectory removes the staging folder and everything in it. Add and StagePath may be
+// called from several threads at once (a batch prepares its worlds in parallel).
 class OutputDirectory {
  public:
   // Throws InputError when `dir` cannot be created or written.
@@ -37,6 +39,7 @@ class OutputDirectory {
   std::filesystem::path dir_;
   bool created_dir_ = false;  // dir_ did not exist: removed again if nothing is committed
   std::filesystem::path staging_;
+  std::mutex names_mutex_;  // guards names_
   std::vector<std::string> names_;
   bool committed_ = false;
 };
