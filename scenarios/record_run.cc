@@ -77,11 +77,24 @@ RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, 
   result.world_seed = world.seed;
   Eigen::Vector3d last = backend.simulation().MapFromBase().translation();
   int64_t ticks = 0;
+  // The stall watch: a driver that creeps (its place on the path found a little further on as it
+  // wriggles) is as stuck as one standing.
+  constexpr double kStallProgressM = 5.0;
+  double progress_mark_m = 0.0, progress_at_s = 0.0;
   while (!driver.done()) {
-    if (backend.Now().seconds() > o.max_sim_s) {
-      throw InputError(fmt::format("{} on route '{}' in {} (world seed {}, run seed {}): the drive did not finish within {} s of simulated time (stuck at {:.1f} of {:.1f} m, {})",
-                                   robot.name, o.route, o.world_file.string(), world.seed, o.seed, o.max_sim_s, driver.progress_m(), driver.total_m(),
-                                   driver.Describe(backend.simulation().MapFromBase(), backend.Now())));
+    const double now_s = backend.Now().seconds();
+    if (driver.progress_m() >= progress_mark_m + kStallProgressM) progress_mark_m = driver.progress_m(), progress_at_s = now_s;
+    const bool over_time = now_s > o.max_sim_s, stalled = now_s - progress_at_s > o.max_stall_s;
+    if (over_time || stalled) {
+      const std::string why = over_time ? fmt::format("did not finish within {} s of simulated time", o.max_sim_s)
+                                        : fmt::format("made less than {} m of progress in {} s (at {:.0f} s)", kStallProgressM, o.max_stall_s, now_s);
+      const std::filesystem::path kept = UnfinishedLogPath(o.out);
+      const std::string what = fmt::format("{} on route '{}' in {} (world seed {}, run seed {}): the drive {} (stuck at {:.1f} of {:.1f} m, {})",
+                                           robot.name, o.route, o.world_file.string(), world.seed, o.seed, why, driver.progress_m(), driver.total_m(),
+                                           driver.Describe(backend.simulation().MapFromBase(), backend.Now()));
+      log.SetMetadata("unfinished", what);
+      log.FinishAs(kept);
+      throw InputError(fmt::format("{}; the drive so far is in {}", what, kept.string()));
     }
     const Rigid3d pose = backend.simulation().MapFromBase();
     backend.Base()->Send(driver.Command(pose, backend.Now(), control_period.seconds()));
@@ -105,6 +118,12 @@ RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, 
   result.real_time_factor = result.sim_s / result.wall_s;
   if (progress) progress(driver.total_m(), driver.total_m());
   return result;
+}
+
+std::filesystem::path UnfinishedLogPath(const std::filesystem::path& out) {
+  std::filesystem::path p = out;
+  p.replace_extension();
+  return p.string() + ".unfinished" + out.extension().string();
 }
 
 }  // namespace sws::scenarios

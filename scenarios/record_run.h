@@ -27,6 +27,7 @@ struct RecordOptions {
   uint64_t seed = 1;                   // the run's: sensor noise and the driver
   std::filesystem::path out;
   double max_sim_s = 7200.0;  // safety stop
+  double max_stall_s = 600.0;  // gives up when this long (simulated) brought less than 5 m of progress
   double control_rate_hz = 50.0;
   sim::RouteDriverConfig driver;
   sim::SimulationConfig simulation;
@@ -47,7 +48,12 @@ struct RecordResult {
 
 // Runs the drive and writes the log (atomically: it appears only when complete). `progress`
 // is called now and then with (distance driven, distance to drive). Throws InputError for bad
-// options (unknown robot or destination, no route, unwritable output).
+// options (unknown robot or destination, no route, unwritable output), and when the drive does
+// not finish (max_sim_s, max_stall_s): the error says where the driver is, and what was recorded
+// is kept at UnfinishedLogPath(out), a complete log of the drive up to there (to replay or render).
 RecordResult RecordRun(const RecordOptions& options, const std::function<void(double, double)>& progress = {});
+
+// "drive.swslog" -> "drive.unfinished.swslog", beside it.
+std::filesystem::path UnfinishedLogPath(const std::filesystem::path& out);
 
 }  // namespace sws::scenarios

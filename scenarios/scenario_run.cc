@@ -90,6 +90,23 @@ struct PreparedWorld {
 
 // One world: its files, the map, the false landmarks and the chair's drives, staged under
 // WorldFolder(world_seed). `progress(units done)` counts 1 per recording or map build.
+// RecordRun into `out`'s file `name` (options.out is its staged path). A drive that does not
+// finish keeps what it recorded in the output (name.unfinished.swslog, named so in the error).
+RecordResult RecordKeepingUnfinished(const RecordOptions& options, io::OutputDirectory& out, const std::string& name,
+                                     const std::function<void(double, double)>& progress) {
+  try {
+    return RecordRun(options, progress);
+  } catch (const InputError& e) {
+    const std::filesystem::path staged = UnfinishedLogPath(options.out);
+    if (!std::filesystem::exists(staged)) throw;
+    const std::string kept = UnfinishedLogPath(name).string();
+    out.StagePath(kept);
+    std::string what = e.what();
+    if (const size_t at = what.find(staged.string()); at != std::string::npos) what.replace(at, staged.string().size(), kept);
+    throw InputError(what);
+  }
+}
+
 PreparedWorld PrepareWorld(const LoadedScenario& scenario, uint64_t world_seed, io::OutputDirectory& out,
                            const std::function<void(const std::string&, double)>& progress) {
   const ScenarioSpec& s = scenario.spec;
@@ -116,7 +133,8 @@ PreparedWorld PrepareWorld(const LoadedScenario& scenario, uint64_t world_seed, 
     trike.robot = "trike";
     trike.seed = s.map.trike_seed;
     trike.out = out.StagePath(dir + "trike.swslog");
-    RecordRun(trike, [&](double done, double total) { progress("record trike lap", units + done / std::max(total, 1e-9)); });
+    RecordKeepingUnfinished(trike, out, dir + "trike.swslog",
+                            [&](double done, double total) { progress("record trike lap", units + done / std::max(total, 1e-9)); });
     progress("build map", ++units);
     const std::filesystem::path anchors_file = out.StagePath(dir + "world/anchors.yaml");
     io::WriteFileAtomically(anchors_file, worlds::AnchorsYaml(world));
@@ -171,7 +189,8 @@ PreparedWorld PrepareWorld(const LoadedScenario& scenario, uint64_t world_seed, 
     const std::string name = fmt::format("drive_{}_{}", i + 1, s.drive.directions[i]);
     chair.out = out.StagePath(dir + "drives/" + name + ".swslog");
     const std::string stage = fmt::format("record {} ({}/{})", name, i + 1, s.drive.directions.size());
-    const RecordResult r = RecordRun(chair, [&](double done, double total) { progress(stage, units + done / std::max(total, 1e-9)); });
+    const RecordResult r = RecordKeepingUnfinished(chair, out, dir + "drives/" + name + ".swslog",
+                                                   [&](double done, double total) { progress(stage, units + done / std::max(total, 1e-9)); });
     progress(stage, ++units);
     p.drives.push_back({name, chair.out});
     p.drive_summaries.push_back({world_seed, name, r.distance_m, {}, {}, {}});

@@ -331,6 +331,12 @@ void LogWriter::Finish() {
   w.finished = true;
 }
 
+void LogWriter::FinishAs(const fs::path& path) {
+  SWS_CHECK(!impl_->finished, "LogWriter::FinishAs after Finish");
+  impl_->path = path;
+  Finish();
+}
+
 bool LogWriter::finished() const { return impl_->finished; }
 const fs::path& LogWriter::path() const { return impl_->path; }
 const fs::path& LogWriter::partial_path() const { return impl_->partial; }

@@ -92,6 +92,9 @@ class LogWriter {
   // closes the file and renames it to its final path. Throws InputError on failure (the partial
   // file is then removed when the writer is destroyed).
   void Finish();
+  // Finish() into `path` instead of the writer's own: a recording that did not reach its end
+  // keeps what it has under a name that says so.
+  void FinishAs(const std::filesystem::path& path);
 
   bool finished() const;
   const std::filesystem::path& path() const;          // final path
