@@ -170,6 +170,23 @@ TEST(Simulation, TheWheelchairKeepsTractionOnACurbRampAndStopsOnIt) {
   EXPECT_LT((sim.MapFromBase().translation() - stopped).norm(), 0.02);
 }
 
+// The trike's rider brakes to stand on a grade: lehigh_loop world 11's 8.5 % downhill sidewalk,
+// where a stop to wait for a walker once rolled the trike 6 m and off the curb.
+TEST(Simulation, TheTrikeStopsAndStandsOnADownhillGrade) {
+  const worlds::World w = worlds::LoadAndGenerateWorld(worlds::WorldSpecPath("lehigh_loop"), 11);
+  const Eigen::Vector2d at(148.5, 40.0), ahead(148.5, 41.0);
+  const double grade = w.SurfaceElevation(at) - w.SurfaceElevation(ahead);
+  ASSERT_GT(grade, 0.07) << "no longer a steep downhill: pick another place";
+  Simulation sim(w, Robot("trike"), Rigid2d(at, M_PI / 2));
+  Drive(sim, 1.0, 0, 4.0);
+  ASSERT_GT(sim.MapFromBase().translation().y(), 42.0) << "the trike did not drive";
+  Drive(sim, 0, 0, 4.0);  // brakes
+  const Eigen::Vector3d stopped = sim.MapFromBase().translation();
+  Drive(sim, 0, 0, 10.0);
+  EXPECT_LT((sim.MapFromBase().translation() - stopped).norm(), 0.05);
+  EXPECT_LT(sim.GroundTruth().linear_velocity_mps.norm(), 0.01);
+}
+
 TEST(Simulation, StartOutsideTheWorldIsAnInputError) {
   const worlds::World w = World("tiny");
   EXPECT_THROW(Simulation(w, Robot("wheelchair"), Rigid2d(1e4, 0, 0)), InputError);

@@ -25,19 +25,23 @@ double Respond(double current, double target, double dt, double tau, double max_
 // up. 200 N m/rad holds 190 kg on an 8 % curb ramp with the wheels 0.07 rad (1 cm) back.
 constexpr double kHoldGainNmPerRad = 200.0;
 constexpr double kMaxHoldLagRad = 0.25;
+// The trike's rider brakes when told to stop and the response is below this (m/s).
+constexpr double kBrakeBelowMps = 0.05;
 
 }  // namespace
 
 MotionControl::MotionControl(const robot::BaseSpec& base, const mjModel* model) : base_(base) {
+  const auto wheel = [&](DriveWheel* w, const char* name) {
+    w->actuator = Actuator(model, name);
+    w->qpos = model->jnt_qposadr[model->actuator_trnid[2 * w->actuator]];
+    w->kv = model->actuator_gainprm[mjNGAIN * w->actuator];
+  };
   if (base.kinematics == "tricycle") {
     steer_ = Actuator(model, "steer_servo");
-    front_ = Actuator(model, "front_motor");
+    wheel(&front_, "front_motor");
   } else {
-    for (auto [wheel, name] : {std::pair{&left_, "left_motor"}, std::pair{&right_, "right_motor"}}) {
-      wheel->actuator = Actuator(model, name);
-      wheel->qpos = model->jnt_qposadr[model->actuator_trnid[2 * wheel->actuator]];
-      wheel->kv = model->actuator_gainprm[mjNGAIN * wheel->actuator];
-    }
+    wheel(&left_, "left_motor");
+    wheel(&right_, "right_motor");
   }
 }
 
@@ -62,7 +66,11 @@ void MotionControl::Apply(double dt, mjData* d) {
   double steer = std::abs(v_) > 0.05 ? std::atan(w_ * base_.wheelbase_m / v_) : d->ctrl[steer_];
   steer = std::clamp(steer, -base_.max_steer_rad, base_.max_steer_rad);
   d->ctrl[steer_] = steer;
-  d->ctrl[front_] = v_ / (std::cos(steer) * base_.front_wheel_radius_m);
+  // The rider brakes once told to stop and down to a crawl, and lets go when told to move.
+  const bool brake = v_target == 0.0 && std::abs(v_) < kBrakeBelowMps;
+  if (brake && !braking_) front_.angle_target = d->qpos[front_.qpos];
+  braking_ = brake;
+  d->ctrl[front_.actuator] = braking_ ? front_.Control(0.0, dt, d) : v_ / (std::cos(steer) * base_.front_wheel_radius_m);
 }
 
 double MotionControl::DriveWheel::Control(double wanted_radps, double dt, const mjData* d) {

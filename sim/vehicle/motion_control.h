@@ -3,7 +3,10 @@
 // then a first-order lag and an acceleration limit, as a power chair's controller (or a person
 // pedalling a trike) responds. A power chair's motor controller also holds the wheel angle it
 // has driven to (proportional-integral speed control, like the brake that holds a parked chair),
-// so the chair stops on a ramp instead of creeping down it; the trike's rider does not.
+// so the chair stops on a ramp instead of creeping down it. The trike's rider does not hold a
+// speed that way, but brakes to stand: told to stop, once the response has come down to a crawl,
+// the front wheel is held where it is (world 11's lap rolled 6 m down an 8.5 % grade and off the
+// curb while its driver waited for a walker).
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -42,7 +45,9 @@ class MotionControl {
   };
 
   DriveWheel left_, right_;            // differential
-  int steer_ = -1, front_ = -1;        // tricycle actuator ids
+  int steer_ = -1;                     // tricycle: the steering servo
+  DriveWheel front_;                   // and the driven front wheel (its hold term is the brake)
+  bool braking_ = false;
   bool angle_targets_set_ = false;     // the drive wheels' angle targets start where the wheels are
 };
 
