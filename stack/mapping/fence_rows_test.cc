@@ -36,5 +36,26 @@ TEST(FenceRows, RemoveRowsOfThinPostsAndMullionsAndKeepSignsMetersAndTrees) {
   EXPECT_EQ(removed, 0);
 }
 
+// A post that measured thicker between two thin ones is still in the row (tuning world 20: four
+// posts 3 m apart, the third at 0.113 m); a meter or a lamp post beside one sign is no row.
+TEST(FenceRows, OnePostMeasuredThickerBetweenThinOnesStaysInTheRow) {
+  LandmarkMap map;
+  for (int k = 0; k < 4; ++k) map.push_back(At(-85.3 - 3.02 * k, 86.0, k == 2 ? 0.113 : 0.03));
+  map.push_back(At(0.0, 0.0, 0.03));  // a sign, a meter and a lamp post in line, 3 m apart
+  map.push_back(At(3.0, 0.0, 0.11));
+  map.push_back(At(6.0, 0.0, 0.09));
+  map.push_back(At(20.0, 0.0, 0.03));  // a meter between two signs, but unevenly: 1.5 and 3.5 m
+  map.push_back(At(21.5, 0.0, 0.11));
+  map.push_back(At(25.0, 0.0, 0.03));
+  int removed = 0;
+  const LandmarkMap kept = RemoveFenceRows(map, {}, &removed);
+  EXPECT_EQ(removed, 4);
+  for (const Landmark& l : kept) EXPECT_LT(l.position_m.y(), 80.0) << l.position_m.transpose();
+  FenceRowConfig strict;
+  strict.max_member_signature_m = strict.max_signature_m;  // without the rule: the row is broken
+  RemoveFenceRows(map, strict, &removed);
+  EXPECT_EQ(removed, 0);
+}
+
 }  // namespace
 }  // namespace sws::mapping
