@@ -14,5 +14,5 @@ sws_library(scenarios_run
   DEPS scenarios_localize scenarios_record stack_mapping worlds fmt::fmt nlohmann_json::nlohmann_json)
 
 sws_test(scenarios_test
-  SOURCES record_run_test.cc scenario_spec_test.cc sensor_faults_test.cc range_bearing_calibration_test.cc
+  SOURCES map_from_memory_test.cc record_run_test.cc scenario_spec_test.cc sensor_faults_test.cc range_bearing_calibration_test.cc
   DEPS scenarios_run scenarios_localize sim_range_bearing stack_import)

@@ -7,7 +7,7 @@ sws_test(stack_io_test
 
 # The run log (.swslog, docs/log-format.md): SQLite, one table per stream.
 sws_library(stack_log
-  SOURCES swslog_schema.cc swslog_sqlite.cc swslog_writer.cc swslog_reader.cc swslog_summary.cc
+  SOURCES recording.cc swslog_schema.cc swslog_sqlite.cc swslog_writer.cc swslog_reader.cc swslog_summary.cc
   DEPS stack_common stack_msgs SQLite::SQLite3 fmt::fmt nlohmann_json::nlohmann_json)
 sws_test(stack_log_test
   SOURCES swslog_test.cc

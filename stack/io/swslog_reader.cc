@@ -15,48 +15,44 @@
 namespace sws::io {
 namespace fs = std::filesystem;
 
-double StreamInfo::rate_hz() const {
-  const double d = duration().seconds();
-  return count >= 2 && d > 0 ? static_cast<double>(count - 1) / d : 0.0;
-}
+// ---- The log's cursor: one SELECT per stream, merged by stamp.
 
-// ---- LogCursor
+namespace {
 
-struct LogCursor::Impl {
-  struct Source {
+class SqliteCursor : public LogCursor::Source {
+ public:
+  struct Stream {
     const StreamInfo* info = nullptr;
     MessageType type{};
     sqlite::Statement select;
     bool has_row = false;
   };
-  std::string display;
-  std::vector<Source> sources;  // in tie-break order
+  SqliteCursor(std::string display, std::vector<Stream> streams) : display_(std::move(display)), streams_(std::move(streams)) {}
+
+  std::optional<LogRecord> Next() override {
+    Stream* best = nullptr;
+    int64_t best_t = 0;
+    for (Stream& s : streams_) {
+      if (!s.has_row) continue;
+      const int64_t t = s.select.Int(1);
+      if (!best || t < best_t) {
+        best = &s;
+        best_t = t;
+      }
+    }
+    if (!best) return std::nullopt;
+    const schema::RowContext where{display_, best->info->name, best->info->frame_id, best->info->child_frame_id};
+    LogRecord r{best->info, best->select.Int(0), schema::Decode(best->select, best->type, where)};
+    best->has_row = best->select.Step();
+    return r;
+  }
+
+ private:
+  std::string display_;
+  std::vector<Stream> streams_;  // in tie-break order
 };
 
-LogCursor::LogCursor() = default;
-LogCursor::~LogCursor() = default;
-LogCursor::LogCursor(LogCursor&&) noexcept = default;
-LogCursor& LogCursor::operator=(LogCursor&&) noexcept = default;
-LogCursor::LogCursor(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-
-std::optional<LogRecord> LogCursor::Next() {
-  if (!impl_) return std::nullopt;
-  Impl::Source* best = nullptr;
-  int64_t best_t = 0;
-  for (Impl::Source& s : impl_->sources) {
-    if (!s.has_row) continue;
-    const int64_t t = s.select.Int(1);
-    if (!best || t < best_t) {
-      best = &s;
-      best_t = t;
-    }
-  }
-  if (!best) return std::nullopt;
-  const schema::RowContext where{impl_->display, best->info->name, best->info->frame_id, best->info->child_frame_id};
-  LogRecord r{best->info, best->select.Int(0), schema::Decode(best->select, best->type, where)};
-  best->has_row = best->select.Step();
-  return r;
-}
+}  // namespace
 
 // ---- LogReader
 
@@ -69,14 +65,6 @@ struct LogReader::Impl {
   std::vector<StreamInfo> streams;
 
   [[noreturn]] void Fail(const std::string& what) const { throw InputError(fmt::format("{}: {}", display, what)); }
-
-  std::string StreamList() const {
-    if (streams.empty()) return "the log has no streams";
-    std::string out = "streams present:";
-    for (const StreamInfo& s : streams) out += " " + s.name + ",";
-    out.pop_back();
-    return out;
-  }
 
   // First seq whose t_ns >= t (the stream's count when there is none); t_ns rises with seq.
   int64_t SeqAt(const StreamInfo& s, Time t) const {
@@ -177,106 +165,26 @@ const fs::path& LogReader::path() const { return impl_->path; }
 int LogReader::schema_version() const { return impl_->schema_version; }
 const std::map<std::string, std::string>& LogReader::metadata() const { return impl_->metadata; }
 
-std::optional<std::string> LogReader::Metadata(std::string_view key) const {
-  auto it = impl_->metadata.find(std::string(key));
-  if (it == impl_->metadata.end()) return std::nullopt;
-  return it->second;
-}
-
 const std::vector<StreamInfo>& LogReader::streams() const { return impl_->streams; }
-
-const StreamInfo* LogReader::FindStream(std::string_view name) const {
-  for (const StreamInfo& s : impl_->streams) {
-    if (s.name == name) return &s;
-  }
-  return nullptr;
-}
-
-const StreamInfo& LogReader::Stream(std::string_view name) const {
-  const StreamInfo* s = FindStream(name);
-  if (!s) impl_->Fail(fmt::format("no stream '{}' ({})", name, impl_->StreamList()));
-  return *s;
-}
-
-Time LogReader::start_time() const {
-  std::optional<Time> t;
-  for (const StreamInfo& s : impl_->streams) {
-    if (s.count > 0 && (!t || s.first < *t)) t = s.first;
-  }
-  return t.value_or(Time());
-}
-
-Time LogReader::end_time() const {
-  std::optional<Time> t;
-  for (const StreamInfo& s : impl_->streams) {
-    if (s.count > 0 && (!t || s.last > *t)) t = s.last;
-  }
-  return t.value_or(Time());
-}
-
-LogCursor LogReader::Iterate(std::string_view stream, const TimeRange& range) const {
-  return Merge({std::string(stream)}, range);
-}
 
 LogCursor LogReader::Merge(const std::vector<std::string>& names, const TimeRange& range) const {
   const Impl& r = *impl_;
-  auto cursor = std::make_unique<LogCursor::Impl>();
-  cursor->display = r.display;
-  std::set<std::string_view> seen;
-  for (const std::string& name : names) {
-    const StreamInfo& info = Stream(name);
-    if (!seen.insert(info.name).second) r.Fail(fmt::format("stream '{}' named twice", name));
-    if (!info.type) {
-      r.Fail(fmt::format("stream '{}' holds {} messages, a type this build of sws cannot read", name, info.type_name));
-    }
-    LogCursor::Impl::Source src;
-    src.info = &info;
-    src.type = *info.type;
+  std::vector<SqliteCursor::Stream> streams;
+  for (const StreamInfo* info : MergedStreams(names)) {
+    SqliteCursor::Stream src;
+    src.info = info;
+    src.type = *info->type;
     try {
-      src.select = sqlite::Statement(r.db, schema::SelectSql(info.name, src.type));
+      src.select = sqlite::Statement(r.db, schema::SelectSql(info->name, src.type));
     } catch (const InputError& e) {
-      r.Fail(fmt::format("stream '{}' does not have the columns of a {} table ({})", name, info.type_name, e.what()));
+      r.Fail(fmt::format("stream '{}' does not have the columns of a {} table ({})", info->name, info->type_name, e.what()));
     }
-    src.select.BindInt(0, r.SeqAt(info, range.begin));
-    src.select.BindInt(1, r.SeqAt(info, range.end));
+    src.select.BindInt(0, r.SeqAt(*info, range.begin));
+    src.select.BindInt(1, r.SeqAt(*info, range.end));
     src.has_row = src.select.Step();
-    cursor->sources.push_back(std::move(src));
+    streams.push_back(std::move(src));
   }
-  return LogCursor(std::move(cursor));
+  return LogCursor(std::make_unique<SqliteCursor>(r.display, std::move(streams)));
 }
-
-LogCursor LogReader::MergeAll(const TimeRange& range) const {
-  std::vector<std::string> names;
-  for (const StreamInfo& s : impl_->streams) {
-    if (s.type) names.push_back(s.name);
-  }
-  return Merge(names, range);
-}
-
-template <class T>
-std::vector<T> LogReader::Read(std::string_view stream, const TimeRange& range) const {
-  const StreamInfo& info = Stream(stream);
-  constexpr MessageType want = MessageTypeOf<T>;
-  if (info.type != want) {
-    impl_->Fail(fmt::format("stream '{}' holds {} messages, not {}", info.name, info.type_name, MessageTypeName(want)));
-  }
-  std::vector<T> out;
-  out.reserve(static_cast<size_t>(info.count));
-  LogCursor c = Iterate(stream, range);
-  while (std::optional<LogRecord> r = c.Next()) out.push_back(std::get<T>(std::move(r->message)));
-  return out;
-}
-
-template std::vector<msgs::LaserScan> LogReader::Read(std::string_view, const TimeRange&) const;
-template std::vector<msgs::PointCloud> LogReader::Read(std::string_view, const TimeRange&) const;
-template std::vector<msgs::DepthImage> LogReader::Read(std::string_view, const TimeRange&) const;
-template std::vector<msgs::WheelTicks> LogReader::Read(std::string_view, const TimeRange&) const;
-template std::vector<msgs::Imu> LogReader::Read(std::string_view, const TimeRange&) const;
-template std::vector<msgs::GpsFix> LogReader::Read(std::string_view, const TimeRange&) const;
-template std::vector<msgs::ServoAngle> LogReader::Read(std::string_view, const TimeRange&) const;
-template std::vector<msgs::VelocityCommand> LogReader::Read(std::string_view, const TimeRange&) const;
-template std::vector<msgs::PoseStamped> LogReader::Read(std::string_view, const TimeRange&) const;
-template std::vector<msgs::SpeedSteering> LogReader::Read(std::string_view, const TimeRange&) const;
-template std::vector<msgs::PoleDetections> LogReader::Read(std::string_view, const TimeRange&) const;
 
 }  // namespace sws::io

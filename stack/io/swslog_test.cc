@@ -437,6 +437,61 @@ TEST(SwsLog, TimeRangeReads) {
   EXPECT_EQ(n, 100);
 }
 
+// A recording held in memory holds what its log holds, and reads the same: merged in time order
+// with the same ties, by time range, one stream at a time.
+TEST(MemoryRecording, ACopyOfALogReadsTheSame) {
+  const fs::path file = TempDir("memory") / "run.swslog";
+  WriteSample(file);
+  const LogReader log(file);
+  const MemoryRecording memory = CopyToMemory(log);
+  EXPECT_EQ(memory.name(), log.name());
+  EXPECT_EQ(memory.metadata(), log.metadata());
+  ASSERT_EQ(memory.streams().size(), log.streams().size());
+  for (size_t k = 0; k < log.streams().size(); ++k) {
+    const StreamInfo &a = log.streams()[k], &b = memory.streams()[k];
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.type, b.type);
+    EXPECT_EQ(a.frame_id, b.frame_id);
+    EXPECT_EQ(a.child_frame_id, b.child_frame_id);
+    EXPECT_EQ(a.count, b.count);
+    if (a.count > 0) EXPECT_EQ(a.first, b.first);
+    if (a.count > 0) EXPECT_EQ(a.last, b.last);
+  }
+  EXPECT_EQ(memory.duration().nanoseconds(), log.duration().nanoseconds());
+  const std::vector<std::string> names = {"servo", "imu", "wheel_ticks", "ground_truth", "lidar_front"};
+  for (const TimeRange& range : {TimeRange{}, TimeRange{Time::FromSeconds(2.0), Time::FromSeconds(2.5)}}) {
+    LogCursor a = log.Merge(names, range), b = memory.Merge(names, range);
+    int64_t n = 0;
+    for (std::optional<LogRecord> x = a.Next(), y = b.Next();; x = a.Next(), y = b.Next(), ++n) {
+      ASSERT_EQ(x.has_value(), y.has_value()) << "after " << n << " records";
+      if (!x) break;
+      EXPECT_EQ(x->stream->name, y->stream->name);
+      EXPECT_EQ(x->seq, y->seq);
+      ExpectSame(x->message, y->message);
+    }
+    EXPECT_GT(n, 100);
+  }
+  EXPECT_EQ(memory.Read<msgs::Imu>("imu").size(), log.Read<msgs::Imu>("imu").size());
+}
+
+TEST(MemoryRecording, BadInputNamesTheRecordingAndTheStream) {
+  MemoryRecording r("trike lap in memory");
+  r.AddStream("imu", MessageType::kImu, "imu");
+  ExpectInputError([&] { r.AddStream("imu", MessageType::kImu, "imu"); }, {"trike lap in memory", "'imu' declared twice"});
+  ExpectInputError([&] { r.AddStream("gps", MessageType::kGpsFix, ""); }, {"'gps' needs a frame_id"});
+  msgs::Imu m;
+  m.stamp = Time::FromSeconds(2.0);
+  r.Add("imu", m);
+  m.stamp = Time::FromSeconds(1.0);
+  ExpectInputError([&] { r.Add("imu", m); }, {"trike lap in memory", "stream 'imu'", "older than the one before"});
+  ExpectInputError([&] { r.Add("gps", m); }, {"no stream 'gps'"});
+  ExpectInputError([&] { r.Add("imu", msgs::WheelTicks{}); }, {"holds Imu messages, not WheelTicks"});
+  ExpectInputError([&] { r.Merge({"imu", "imu"}); }, {"'imu' named twice"});
+  ExpectInputError([&] { r.Read<msgs::GpsFix>("lidar"); }, {"no stream 'lidar'", "streams present: imu"});
+  ExpectInputError([&] { r.Read<msgs::GpsFix>("imu"); }, {"holds Imu messages, not GpsFix"});
+  EXPECT_EQ(r.Read<msgs::Imu>("imu").size(), 1u);
+}
+
 TEST(SwsLog, SameWritesGiveByteIdenticalFiles) {
   const fs::path a = TempDir("identical_a") / "run.swslog";
   const fs::path b = TempDir("identical_b") / "other_name.swslog";

@@ -135,7 +135,7 @@ std::vector<perception::Cluster> PoleColumns(const perception::Points3& points, 
   return columns;
 }
 
-std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const std::string& stream,
+std::vector<LandmarkCandidate> SegmentLandmarks(const io::Recording& log, const std::string& stream,
                                                 const PoseTrack& track, const TrikeGeometry& geometry,
                                                 const LandmarkSegmentationConfig& config, SegmentationStats& stats) {
   const Rigid3d& base_from_sensor = geometry.BaseFromSensor(stream);

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "stack/io/geojson.h"
-#include "stack/io/swslog_reader.h"
+#include "stack/io/recording.h"
 #include "stack/mapping/pose_track.h"
 #include "stack/mapping/trike_log.h"
 #include "stack/perception/euclidean_clustering.h"
@@ -150,7 +150,7 @@ std::vector<perception::Cluster> PoleColumns(const perception::Points3& points, 
                                              const LandmarkSegmentationConfig& config, const Eigen::Vector2d& viewpoint_xy);
 
 // Candidates from one side lidar stream, in time order.
-std::vector<LandmarkCandidate> SegmentLandmarks(const io::LogReader& log, const std::string& stream,
+std::vector<LandmarkCandidate> SegmentLandmarks(const io::Recording& log, const std::string& stream,
                                                 const PoseTrack& track, const TrikeGeometry& geometry,
                                                 const LandmarkSegmentationConfig& config, SegmentationStats& stats);
 

@@ -33,7 +33,7 @@ PoseTrack RouteTrack(const MapBuildResult& r, const RouteGenerationConfig& confi
 }
 }  // namespace
 
-MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, const std::vector<Anchor>& anchors,
+MapBuildResult BuildMap(const io::Recording& log, const MapBuildConfig& config, const std::vector<Anchor>& anchors,
                         const MapBuildProgress& progress, std::vector<ClusterTrace>* trace,
                         const RouteAnnotations& annotations, const PoseTrack* given_poses) {
   const TrikeStreams streams;

@@ -7,7 +7,7 @@
 #include <map>
 #include <string>
 
-#include "stack/io/swslog_reader.h"
+#include "stack/io/recording.h"
 #include "stack/mapping/fence_rows.h"
 #include "stack/mapping/landmark_map_v1.h"
 #include "stack/mapping/landmark_segmentation.h"
@@ -86,7 +86,7 @@ using MapBuildProgress = std::function<void(const std::string& stage, double fra
 // trace: when set, receives every cluster of every window with its verdict. annotations: the
 // operator's for the route network (InputError naming one that does not fit the drive).
 // given_poses: a track to build on instead of the pose EKF's (pose_source ground_truth).
-MapBuildResult BuildMap(const io::LogReader& log, const MapBuildConfig& config, const std::vector<Anchor>& anchors,
+MapBuildResult BuildMap(const io::Recording& log, const MapBuildConfig& config, const std::vector<Anchor>& anchors,
                         const MapBuildProgress& progress = {}, std::vector<ClusterTrace>* trace = nullptr,
                         const RouteAnnotations& annotations = {}, const PoseTrack* given_poses = nullptr);
 

@@ -52,7 +52,7 @@ GroundTruth PolesAlong(const GroundTruth& truth, const std::vector<Eigen::Vector
   return out;
 }
 
-std::vector<Eigen::Vector2d> TruePath(const io::LogReader& log) {
+std::vector<Eigen::Vector2d> TruePath(const io::Recording& log) {
   if (!log.FindStream("ground_truth")) return {};
   return TruePath(log.Read<msgs::PoseStamped>("ground_truth"));
 }

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "stack/io/geojson.h"
-#include "stack/io/swslog_reader.h"
+#include "stack/io/recording.h"
 #include "stack/mapping/landmark.h"
 #include "stack/msgs/pose.h"
 
@@ -43,7 +43,7 @@ struct LandmarkScore {
 GroundTruth PolesAlong(const GroundTruth& truth, const std::vector<Eigen::Vector2d>& path, double reach_m);
 
 // The drive's true path, a point every 0.5 m, from a log's ground_truth stream; empty without one.
-std::vector<Eigen::Vector2d> TruePath(const io::LogReader& log);
+std::vector<Eigen::Vector2d> TruePath(const io::Recording& log);
 // The same from ground-truth poses already read, in time order.
 std::vector<Eigen::Vector2d> TruePath(const std::vector<msgs::PoseStamped>& truth);
 

@@ -22,14 +22,14 @@ std::string Describe(const MapIdentity& id) {
 
 }  // namespace
 
-MapIdentity WorldOfLog(const io::LogReader& log) {
+MapIdentity WorldOfLog(const io::Recording& log) {
   MapIdentity id;
   id.world = log.Metadata("world").value_or("");
   if (const std::optional<std::string> seed = log.Metadata("world_seed")) {
     try {
       id.world_seed = std::stoull(*seed);
     } catch (const std::exception&) {
-      throw InputError(fmt::format("{}: metadata world_seed '{}' is not a whole number", log.path().string(), *seed));
+      throw InputError(fmt::format("{}: metadata world_seed '{}' is not a whole number", log.name(), *seed));
     }
   }
   return id;

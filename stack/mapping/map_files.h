@@ -10,7 +10,7 @@
 
 #include "stack/common/map_frame.h"
 #include "stack/io/geojson.h"
-#include "stack/io/swslog_reader.h"
+#include "stack/io/recording.h"
 #include "stack/mapping/landmark.h"
 
 namespace sws::mapping {
@@ -46,7 +46,7 @@ io::Json ReadJsonFile(const std::filesystem::path& file);
 namespace sws::mapping {
 
 // The world a log was recorded in (its metadata's world and world_seed).
-MapIdentity WorldOfLog(const io::LogReader& log);
+MapIdentity WorldOfLog(const io::Recording& log);
 
 // Throws InputError "`what`: ... of world W seed S, ... of world W seed T" when both name a world
 // seed and they differ, or both name a world and it differs.

@@ -73,7 +73,7 @@ io::Json MapRefinementResult::StatsJson() const {
           {"unrefined", unrefined}};
 }
 
-std::vector<RearScan> DetectRearPoles(const io::LogReader& log, const TrikeGeometry& geometry, const PoseTrack& track,
+std::vector<RearScan> DetectRearPoles(const io::Recording& log, const TrikeGeometry& geometry, const PoseTrack& track,
                                       const MapRefinementConfig& config, const TrikeStreams& streams,
                                       RearDetectionStats* stats) {
   const Rigid3d& base_from_sensor_3d = geometry.BaseFromSensor(streams.lidar_rear);
@@ -147,7 +147,7 @@ std::vector<Eigen::Vector2d> PlaceRearDetections(const std::vector<RearScan>& sc
   return out;
 }
 
-MapRefinementResult RefineMap(const io::LogReader& log, const TrikeGeometry& geometry, const PoseTrack& v1_track,
+MapRefinementResult RefineMap(const io::Recording& log, const TrikeGeometry& geometry, const PoseTrack& v1_track,
                               const LandmarkMap& v1, const std::vector<Anchor>& anchors,
                               const MapRefinementConfig& config, const TrikeStreams& streams, bool trace) {
   MapRefinementResult r;

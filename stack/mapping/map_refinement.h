@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "stack/io/swslog_reader.h"
+#include "stack/io/recording.h"
 #include "stack/mapping/ekf_slam.h"
 #include "stack/mapping/map_quality.h"
 #include "stack/mapping/landmark.h"
@@ -108,7 +108,7 @@ struct RearDetectionStats {
   int scans = 0, detections = 0, ground_rejected = 0, moving_rejected = 0;
 };
 // Every rear scan within the track's time span, in time order (scans without detections too).
-std::vector<RearScan> DetectRearPoles(const io::LogReader& log, const TrikeGeometry& geometry, const PoseTrack& track,
+std::vector<RearScan> DetectRearPoles(const io::Recording& log, const TrikeGeometry& geometry, const PoseTrack& track,
                                       const MapRefinementConfig& config, const TrikeStreams& streams,
                                       RearDetectionStats* stats);
 
@@ -123,7 +123,7 @@ std::vector<Eigen::Vector2d> PlaceRearDetections(const std::vector<RearScan>& sc
 // nearby anchors see similar offsets). Anchors with no candidate are dropped.
 std::vector<Anchor> TagAnchors(const std::vector<Anchor>& anchors, const LandmarkMap& v1, const MapRefinementConfig& config);
 
-MapRefinementResult RefineMap(const io::LogReader& log, const TrikeGeometry& geometry, const PoseTrack& v1_track,
+MapRefinementResult RefineMap(const io::Recording& log, const TrikeGeometry& geometry, const PoseTrack& v1_track,
                               const LandmarkMap& v1, const std::vector<Anchor>& anchors,
                               const MapRefinementConfig& config, const TrikeStreams& streams = {}, bool trace = false);
 

@@ -23,7 +23,7 @@ namespace {
 // spread over everything after it.
 class DeadReckoning {
  public:
-  DeadReckoning(const io::LogReader& log, const TrikeGeometry& geometry, const PoseTrack& track,
+  DeadReckoning(const io::Recording& log, const TrikeGeometry& geometry, const PoseTrack& track,
                 const TrikeStreams& streams, bool use_gyro) {
     localization::WheelGyroOdometryConfig config;
     config.wheel_radius_m = geometry.wheel_radius_m;
@@ -102,7 +102,7 @@ io::Json MapSmoothingStats::ToJson() const {
           {"initial_cost", initial_cost}, {"final_cost", final_cost}};
 }
 
-MapRefinementResult SmoothMap(const io::LogReader& log, const TrikeGeometry& geometry, const PoseTrack& track,
+MapRefinementResult SmoothMap(const io::Recording& log, const TrikeGeometry& geometry, const PoseTrack& track,
                               const std::vector<LandmarkCandidate>& candidates,
                               const std::vector<std::vector<int>>& members, const LandmarkMap& v1,
                               const std::vector<Anchor>& anchors, const std::vector<RearScan>& rear,

@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "stack/io/swslog_reader.h"
+#include "stack/io/recording.h"
 #include "stack/mapping/landmark.h"
 #include "stack/mapping/landmark_segmentation.h"
 #include "stack/mapping/map_refinement.h"
@@ -117,7 +117,7 @@ struct MapSmoothingStats {
 // track: the poses M_v1 was built with (initial guess and pitch for the odometry's ground
 // projection). members: per v1 landmark, the candidates fused into it (BuildLandmarkMapV1).
 // anchors: tagged (TagAnchors), each naming a v1 landmark id. rear: DetectRearPoles on track.
-MapRefinementResult SmoothMap(const io::LogReader& log, const TrikeGeometry& geometry, const PoseTrack& track,
+MapRefinementResult SmoothMap(const io::Recording& log, const TrikeGeometry& geometry, const PoseTrack& track,
                               const std::vector<LandmarkCandidate>& candidates,
                               const std::vector<std::vector<int>>& members, const LandmarkMap& v1,
                               const std::vector<Anchor>& anchors, const std::vector<RearScan>& rear,

@@ -45,8 +45,8 @@ Rigid3d Mount(const json& sensor, const std::string& where) {
 
 }  // namespace
 
-TrikeGeometry ReadTrikeGeometry(const io::LogReader& log, const TrikeStreams& streams) {
-  const std::string file = log.path().string();
+TrikeGeometry ReadTrikeGeometry(const io::Recording& log, const TrikeStreams& streams) {
+  const std::string file = log.name();
   for (const std::string* s : {&streams.wheel_ticks, &streams.imu, &streams.gps, &streams.lidar_left,
                                &streams.lidar_right, &streams.lidar_rear}) {
     const io::StreamInfo& info = log.Stream(*s);  // throws naming the missing stream

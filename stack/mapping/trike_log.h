@@ -8,7 +8,7 @@
 
 #include "stack/common/map_frame.h"
 #include "stack/common/rigid_transform.h"
-#include "stack/io/swslog_reader.h"
+#include "stack/io/recording.h"
 #include "stack/msgs/wheel_ticks.h"
 
 namespace sws::mapping {
@@ -46,6 +46,6 @@ struct WheelStep {
 };
 WheelStep EncoderStep(const msgs::WheelTicks& last, const msgs::WheelTicks& now, const TrikeGeometry& geometry);
 
-TrikeGeometry ReadTrikeGeometry(const io::LogReader& log, const TrikeStreams& streams = {});
+TrikeGeometry ReadTrikeGeometry(const io::Recording& log, const TrikeStreams& streams = {});
 
 }  // namespace sws::mapping

@@ -24,7 +24,7 @@ double Roll(const Eigen::Quaterniond& map_from_body) {
   return std::atan2(r(2, 1), r(2, 2));
 }
 
-TrikePoseEstimate EstimateTrikePoses(const io::LogReader& log, const TrikeGeometry& geometry,
+TrikePoseEstimate EstimateTrikePoses(const io::Recording& log, const TrikeGeometry& geometry,
                                      const TrikePoseEstimationConfig& config, const TrikeStreams& streams,
                                      std::vector<PositionFix> fixes) {
   std::sort(fixes.begin(), fixes.end(), [](const PositionFix& a, const PositionFix& b) { return a.stamp < b.stamp; });
@@ -110,12 +110,12 @@ TrikePoseEstimate EstimateTrikePoses(const io::LogReader& log, const TrikeGeomet
       ++out.gps_updates;
     }
   }
-  if (!ekf) throw InputError(log.path().string() + ": stream '" + streams.gps + "' has no valid fix; the map frame cannot be anchored");
+  if (!ekf) throw InputError(log.name() + ": stream '" + streams.gps + "' has no valid fix; the map frame cannot be anchored");
   if (!samples.empty()) {
     samples.back().state = ekf->state();
     samples.back().covariance = ekf->covariance();
   }
-  if (samples.size() < 2) throw InputError(log.path().string() + ": stream '" + streams.wheel_ticks + "' has fewer than two messages after the first GPS fix");
+  if (samples.size() < 2) throw InputError(log.name() + ": stream '" + streams.wheel_ticks + "' has fewer than two messages after the first GPS fix");
   if (config.smooth) {
     // Rauch-Tung-Striebel: x_s(k) = x_f(k) + C (x_s(k+1) - x_p(k+1)), C = P_f(k) F' P_p(k+1)^-1.
     for (size_t k = samples.size() - 1; k-- > 0;) {

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "stack/common/config.h"
-#include "stack/io/swslog_reader.h"
+#include "stack/io/recording.h"
 #include "stack/mapping/pose_track.h"
 #include "stack/mapping/trike_log.h"
 #include "stack/mapping/trike_pose_ekf.h"
@@ -60,7 +60,7 @@ struct TrikePoseEstimate {
 };
 
 // Throws InputError naming the log when it has no valid GPS fix or no encoder data.
-TrikePoseEstimate EstimateTrikePoses(const io::LogReader& log, const TrikeGeometry& geometry,
+TrikePoseEstimate EstimateTrikePoses(const io::Recording& log, const TrikeGeometry& geometry,
                                      const TrikePoseEstimationConfig& config = {}, const TrikeStreams& streams = {},
                                      std::vector<PositionFix> fixes = {});
 
