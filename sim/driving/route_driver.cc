@@ -267,6 +267,9 @@ RouteDriver::Nearby RouteDriver::SceneryNear(const Eigen::Vector2d& xy, double t
   for (const Wall& w : walls_) {
     if (SegmentDistance(xy, w.a, w.b) < radius_m) near.walls.push_back(w);
   }
+  if (room_ < 1e8) {
+    for (double ds = -radius_m; ds <= radius_m + 1e-9; ds += 0.1) near.path.push_back(path_.PointAt(s_ + ds));
+  }
   return near;
 }
 
@@ -277,6 +280,13 @@ double RouteDriver::Clearance(const Rigid2d& map_from_base, const Nearby& near) 
   }
   for (const worlds::AlignedBox2d& b : near.boxes) clear = std::min(clear, FootprintDistance(map_from_base, robot_, b));
   for (const Wall& w : near.walls) clear = std::min(clear, FootprintDistance(map_from_base, robot_, w.a, w.b));
+  if (!near.path.empty()) {
+    for (const Eigen::Vector2d& corner : robot_.footprint.Corners(map_from_base)) {
+      double off = 1e9;
+      for (const Eigen::Vector2d& p : near.path) off = std::min(off, (p - corner).norm());
+      clear = std::min(clear, room_ - off);
+    }
+  }
   return clear;
 }
 
@@ -478,6 +488,13 @@ std::string RouteDriver::Describe(const Rigid3d& map_from_base, Time t) const {
   std::sort(things.begin(), things.end());
   for (size_t k = 0; k < things.size() && k < 4; ++k)
     out += fmt::format("{} {} {:.2f} m from the footprint", k == 0 ? "; nearest:" : ",", things[k].second, things[k].first);
+  if (!near.path.empty()) {
+    Nearby edge_only;
+    edge_only.path = near.path;
+    const double edge = Clearance(pose, edge_only);
+    out += edge < 0 ? fmt::format("; the footprint is {:.2f} m beyond the sidewalk's edge", -edge)
+                    : fmt::format("; the sidewalk's edge is {:.2f} m from the footprint", edge);
+  }
   return out;
 }
 

@@ -144,9 +144,13 @@ class RouteDriver {
     std::vector<worlds::FootprintCircle> circles;
     std::vector<worlds::AlignedBox2d> boxes;
     std::vector<Wall> walls;
+    // The path around the robot's place on it, every 0.1 m: the sidewalk is what lies within
+    // room_ of it, and its edge (a curb, a park path's border) is kept to as to the rest.
+    std::vector<Eigen::Vector2d> path;
   };
   Nearby SceneryNear(const Eigen::Vector2d& xy, double t_s, double radius_m) const;
-  // Smallest distance from the footprint at `map_from_base` to anything in `near` (m; 0 touching).
+  // Smallest distance from the footprint at `map_from_base` to anything in `near` (m; 0 touching),
+  // and from its corners to the sidewalk's edge (negative: that far beyond it).
   double Clearance(const Rigid2d& map_from_base, const Nearby& near) const;
   // Smallest clearance along the path driven length_m from the pose (negative: backwards) when the
   // curvature (1/m) goes from k_now to k over lag_m (first order), sampled every 0.1 m; *end, when

@@ -106,6 +106,45 @@ TEST(RouteDriver, DescribesWhereItIsAndWhatIsNear) {
   EXPECT_NE(text.find(fmt::format("at ({:.2f}, {:.2f})", at.x(), at.y())), std::string::npos) << text;
   EXPECT_NE(text.find(fmt::format("nearest: pole {}", post_id)), std::string::npos) << text;
   EXPECT_NE(text.find("m from the footprint"), std::string::npos) << text;
+  EXPECT_NE(text.find("the sidewalk's edge"), std::string::npos) << text;
+}
+
+// The sidewalk's edge (the curb, the property line) is kept to like anything else: the trike stands
+// across the sidewalk, its nose 0.13 m inside the edge. Turning back to the path on its 1.7 m
+// turning radius would put the nose over the edge, so the footprint check holds it. (World 30's
+// lap went over the curb backing up at a corner, and stuck there.)
+TEST(RouteDriver, TheFootprintCheckKeepsToTheSidewalk) {
+  const worlds::World w = World("tiny");
+  const robot::RobotSpec trike = robot::LoadRobotSpec(robot::RobotSpecPath("trike"));
+  const DrivenRobot driven = DrivenRobotOf(trike.base);
+  const DrivePath path = LoopPath(w, 1, false);
+  const double room = std::min(w.spec.loop.offset_from_curb_m, w.spec.grid.sidewalk_width_m - w.spec.loop.offset_from_curb_m);
+  const double s0 = 2.0;  // within the driver's first search for its place on the path
+  const Eigen::Vector2d t = path.TangentAt(s0), left(-t.y(), t.x());
+  for (double side : {1.0, -1.0}) {
+    SCOPED_TRACE(side > 0 ? "left" : "right");
+    RouteDriver driver(path, RouteDriverConfig{}, RandomStream(2, "driver"), &w, driven);
+    Eigen::Vector2d xy = path.PointAt(s0) - side * (driven.footprint.front_m() + 0.13 - room) * left;
+    double yaw = std::atan2(t.y(), t.x()) + side * M_PI / 2;
+    double worst = -1e9;  // furthest a footprint corner got beyond the edge
+    bool checked = false;
+    for (int k = 0; k < 300; ++k) {  // 6 s at 50 Hz
+      const msgs::VelocityCommand cmd =
+          driver.Command(Rigid3d::FromRollPitchYaw(Eigen::Vector3d(xy.x(), xy.y(), 0.0), 0, 0, yaw), Time::FromSeconds(0.02 * k), 0.02);
+      checked |= driver.checked();
+      // The trike turns no tighter than its steering allows.
+      const double w_max = std::abs(cmd.linear_mps) / driven.min_turn_radius_m;
+      yaw += std::clamp(cmd.angular_radps, -w_max, w_max) * 0.02;
+      xy += cmd.linear_mps * 0.02 * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+      for (const Eigen::Vector2d& c : driven.footprint.Corners(Rigid2d(xy, yaw))) {
+        double off = 1e9;
+        for (double ds = -4; ds <= 8; ds += 0.05) off = std::min(off, (path.PointAt(s0 + ds) - c).norm());
+        worst = std::max(worst, off - room);
+      }
+    }
+    EXPECT_TRUE(checked);
+    EXPECT_LE(worst, 0.0) << "a corner of the footprint went " << worst << " m beyond the sidewalk's edge";
+  }
 }
 
 // A parking meter just off the path before every corner of the loop: the driver dodges to the inside
