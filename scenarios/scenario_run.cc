@@ -86,26 +86,35 @@ struct PreparedWorld {
   std::vector<std::pair<std::string, std::filesystem::path>> drives;  // name, log
   std::vector<DriveSummary> drive_summaries;
   std::string error;  // the world failed (a drive that never finished, a map that could not be built)
+  bool kept_unfinished = false;  // and a drive's log up to where it stopped is staged
 };
 
-// One world: its files, the map, the false landmarks and the chair's drives, staged under
-// WorldFolder(world_seed). `progress(units done)` counts 1 per recording or map build.
+// A drive that did not finish, its log kept as the output's name.unfinished.swslog.
+struct DriveNotFinished : InputError {
+  using InputError::InputError;
+};
+
 // RecordRun into `out`'s file `name` (options.out is its staged path). A drive that does not
-// finish keeps what it recorded in the output (name.unfinished.swslog, named so in the error).
+// finish keeps what it recorded in the output (name.unfinished.swslog, named so in the error):
+// DriveNotFinished.
 RecordResult RecordKeepingUnfinished(const RecordOptions& options, io::OutputDirectory& out, const std::string& name,
                                      const std::function<void(double, double)>& progress) {
   try {
     return RecordRun(options, progress);
   } catch (const InputError& e) {
+    out.Discard(name);
     const std::filesystem::path staged = UnfinishedLogPath(options.out);
     if (!std::filesystem::exists(staged)) throw;
     const std::string kept = UnfinishedLogPath(name).string();
     out.StagePath(kept);
     std::string what = e.what();
     if (const size_t at = what.find(staged.string()); at != std::string::npos) what.replace(at, staged.string().size(), kept);
-    throw InputError(what);
+    throw DriveNotFinished(what);
   }
 }
+
+// One world: its files, the map, the false landmarks and the chair's drives, staged under
+// WorldFolder(world_seed). `progress(units done)` counts 1 per recording or map build.
 
 PreparedWorld PrepareWorld(const LoadedScenario& scenario, uint64_t world_seed, io::OutputDirectory& out,
                            const std::function<void(const std::string&, double)>& progress) {
@@ -306,15 +315,23 @@ std::vector<PreparedWorld> PrepareWorlds(const LoadedScenario& scenario, io::Out
   // A world that fails is reported and the others go on: one trike lap that never ends should
   // not cost a batch its other worlds.
   RunInParallel(world_count, jobs, [&](size_t w) {
-    try {
-      prepared[w] = PrepareWorld(scenario, scenario.world_seeds[w], out, progress(w));
-    } catch (const std::exception& e) {
+    const auto failed = [&](const std::exception& e, bool kept) {
       prepared[w] = {};
       prepared[w].world_seed = scenario.world_seeds[w];
       prepared[w].error = e.what();
+      prepared[w].kept_unfinished = kept;
+    };
+    try {
+      prepared[w] = PrepareWorld(scenario, scenario.world_seeds[w], out, progress(w));
+    } catch (const DriveNotFinished& e) {
+      failed(e, true);
+    } catch (const std::exception& e) {
+      failed(e, false);
     }
   });
-  if (std::all_of(prepared.begin(), prepared.end(), [](const PreparedWorld& p) { return !p.error.empty(); }))
+  // With every world failed, the output is written only for a drive's log to look at.
+  const auto nothing_to_show = [](const PreparedWorld& p) { return !p.error.empty() && !p.kept_unfinished; };
+  if (std::all_of(prepared.begin(), prepared.end(), nothing_to_show))
     throw InputError(world_count == 1 ? prepared[0].error : fmt::format("every world failed; the first: {}", prepared[0].error));
   return prepared;
 }

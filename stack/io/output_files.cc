@@ -75,8 +75,22 @@ fs::path OutputDirectory::StagePath(const std::string& name) {
   return path;
 }
 
+void OutputDirectory::Discard(const std::string& name) {
+  SWS_CHECK(!committed_, "OutputDirectory already committed");
+  {
+    const std::lock_guard lock(names_mutex_);
+    std::erase(names_, name);
+  }
+  std::error_code ec;
+  fs::remove(staging_ / name, ec);
+}
+
 void OutputDirectory::Commit() {
   SWS_CHECK(!committed_, "OutputDirectory committed twice");
+  for (const std::string& name : names_) {
+    if (!fs::exists(staging_ / name))
+      throw InputError(fmt::format("{}: staged but never written; nothing was moved into place", (dir_ / name).string()));
+  }
   for (const std::string& name : names_) {
     std::error_code ec;
     fs::create_directories((dir_ / name).parent_path(), ec);

@@ -32,6 +32,10 @@ class OutputDirectory {
   // Path in the staging folder for a file another library writes itself (an image, a log);
   // it is moved into place with the rest on Commit().
   std::filesystem::path StagePath(const std::string& name);
+  // Takes a staged file back out (a log whose recording failed): not committed, removed if written.
+  void Discard(const std::string& name);
+  // Moves every staged file into place. Throws InputError, before moving any, when a staged file
+  // was never written.
   void Commit();
   const std::filesystem::path& dir() const { return dir_; }
 

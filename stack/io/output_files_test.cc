@@ -62,6 +62,34 @@ TEST(OutputDirectory, AbandonedOutputLeavesNothing) {
   EXPECT_TRUE(fs::is_empty(there));
 }
 
+// A file staged for another library that never wrote it (a drive that failed) stops the commit
+// before anything moves; discarded, it is not asked for.
+TEST(OutputDirectory, AStagedFileNeverWrittenStopsTheCommitUnlessDiscarded) {
+  const fs::path dir = TempDir("unwritten");
+  {
+    OutputDirectory out(dir);
+    out.Add("a.txt", "alpha");
+    out.StagePath("w/trike.swslog");
+    try {
+      out.Commit();
+      ADD_FAILURE() << "committed without the staged file";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("trike.swslog: staged but never written"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(dir / "a.txt"));
+  }
+  EXPECT_FALSE(fs::exists(dir));
+  {
+    OutputDirectory out(dir);
+    out.Add("a.txt", "alpha");
+    std::ofstream(out.StagePath("w/trike.swslog")) << "half a lap";
+    out.Discard("w/trike.swslog");
+    out.Commit();
+  }
+  EXPECT_EQ(Read(dir / "a.txt"), "alpha");
+  EXPECT_FALSE(fs::exists(dir / "w" / "trike.swslog"));
+}
+
 TEST(OutputDirectory, UnwritableFolderIsAnInputError) {
   EXPECT_THROW(OutputDirectory("/proc/sws_cannot_create_here"), InputError);
   const fs::path file = TempDir("file_in_the_way");
