@@ -93,7 +93,8 @@ DrivePath DestinationPath(const worlds::World& world, const std::string& from, c
 // the path, or waits for a pedestrian to clear. Before each command it sweeps the robot's footprint
 // along the path it is about to drive for check_ahead_s (a long robot's nose swings out in a
 // swerve): where that comes closer than check_margin_m to anything but a walking pedestrian (who is
-// left to the dodge and the wait), it slows down, or takes the nearest curvature that does not
+// left to the dodge and the wait), or to the sidewalk's edge (the curb, the property line: the
+// path's corridor of the sidewalk's half width), it slows down, or takes the nearest curvature that does not
 // (a small correction that stays on the sidewalk), and stops when there is none. Without a world it
 // only follows the path. Progress is watched: after stuck_after_s without any, the driver backs up
 // (when not waiting for a walker, who will clear) and raises its recovery level, which widens the
