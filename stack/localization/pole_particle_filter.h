@@ -57,14 +57,18 @@ namespace sws::localization {
 
 struct PoleParticleFilterConfig {
   int particles = 60;  // paper
-  // The paper's a2 and a4, and a tenth of its a1 and a3 (noise from translation): at the chair's
-  // 50 Hz odometry the paper's a3 spreads the heading by 4.5 mrad per root second, so the
+  // The paper's a2, a tenth of its a1 and a3 (noise from translation) and 3 % of its a4: at the
+  // chair's 50 Hz odometry the paper's a3 spreads the heading by 4.5 mrad per root second, so the
   // filter's heading follows the last few sightings and leaves a stretch without mapped poles
   // 10-20 mrad off, and its a1 spreads the set so far along the track on such a stretch that it
   // comes out on the pole beside the mapped one (docs/localization.md; tuning worlds 1-10 at half
   // the landmarks: 12 failures in 30 runs with the paper's, 5 with these, the sighting window, the
-  // mean-preserving noise and the kernel below).
-  VelocityMotionModelConfig motion{0.005, 0.01, 0.0001, 0.1};
+  // mean-preserving noise and the kernel below). Its a4 spreads a 90 degree turn over 5 s by
+  // 31 mrad (sqrt(a4 / steps) of the turn), where the gyrodometry errs by 0.2-0.7 %: the set comes
+  // out of each corner so wide in heading that one pole's sightings place it anywhere in that fan
+  // (tuning world 4: 10 mrad off after a corner, 1 m across the track 100 m on); 0.003 spreads it
+  // by 0.35 % (tuning worlds at half the landmarks: 6 failures -> 3).
+  VelocityMotionModelConfig motion{0.005, 0.01, 0.0001, 0.003};
   // Measurement noise Q of [range, bearing, signature].
   double range_sigma_m = 0.05;
   double bearing_sigma_rad = 0.02;
