@@ -268,7 +268,13 @@ RouteDriver::Nearby RouteDriver::SceneryNear(const Eigen::Vector2d& xy, double t
     if (SegmentDistance(xy, w.a, w.b) < radius_m) near.walls.push_back(w);
   }
   if (room_ < 1e8) {
-    for (double ds = -radius_m; ds <= radius_m + 1e-9; ds += 0.1) near.path.push_back(path_.PointAt(s_ + ds));
+    // An open path's corridor goes on straight past its ends: a robot arriving at a destination
+    // may overrun it by its nose.
+    for (double ds = -radius_m; ds <= radius_m + 1e-9; ds += 0.1) {
+      const double at = s_ + ds;
+      const double clamped = path_.closed ? at : std::clamp(at, 0.0, length_);
+      near.path.push_back(path_.PointAt(clamped) + path_.TangentAt(clamped) * (at - clamped));
+    }
   }
   return near;
 }
