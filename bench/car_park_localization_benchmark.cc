@@ -70,6 +70,10 @@ int main(int argc, char** argv) {
     config.max_range_m = 30.0;
     config.expected_range_m = 15.0;
     config.field_of_view_rad = M_PI;
+    // The Ute's odometry (a wheel encoder and the steering angle of a car) errs in its turns far
+    // more than the chair's gyrodometry, whose error the filter's default a4 is: the paper's 0.1
+    // (with 0.003 the estimate leaves the car park, 2.1 m RMSE).
+    config.motion.a4 = 0.1;
     if (!config_file.empty()) {
       sws::ConfigReader reader = sws::ConfigReader::Open(config_file);
       reader.ReadInto(config);
