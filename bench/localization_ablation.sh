@@ -8,6 +8,7 @@
 #   no_align   the defaults without the sighting-window alignment
 #   no_mean    the defaults without the mean-preserving noise
 #   paper_a1   the defaults with the paper's a1 (0.05)
+#   paper_a4   the defaults with the paper's a4 (0.1)
 #   defaults   LocalizeConfig's defaults
 # (`sws localize` reads the map from landmarks.geojson, rounded to 0.1 mm, so a run can differ
 # from the scenario's own, which used the map in memory.) About 20 s a run on a 2-core machine.
@@ -16,7 +17,7 @@ set -uo pipefail
 sws=${SWS:-build/bin/sws}
 run=${1:?usage: localization_ablation.sh RUN [OUT], RUN the output folder of a dropout scenario}
 out=${2:-out/bench/localization_ablation}
-variants=(${VARIANTS:-paper no_align no_mean paper_a1 defaults})
+variants=(${VARIANTS:-paper no_align no_mean paper_a1 paper_a4 defaults})
 fraction=${FRACTION:-0.5}
 seeds=(${SEEDS:-1 2 3})
 [ -d "$run" ] || { echo "localization_ablation: $run is not a folder" >&2; exit 2; }
@@ -25,10 +26,11 @@ worlds=$(cd "$run" && ls -d world_seed_* 2>/dev/null | sed 's/world_seed_//' | s
 mkdir -p "$out"
 config() {
   case "$1" in
-    paper) printf 'filter:\n  motion: {a1: 0.05, a3: 0.001}\n  resample_kernel_h: 0.0\n  mean_preserving_noise: false\n  align_window_m: 0.0\n' ;;
+    paper) printf 'filter:\n  motion: {a1: 0.05, a3: 0.001, a4: 0.1}\n  resample_kernel_h: 0.0\n  mean_preserving_noise: false\n  align_window_m: 0.0\n' ;;
     no_align) printf 'filter:\n  align_window_m: 0.0\n' ;;
     no_mean) printf 'filter:\n  mean_preserving_noise: false\n' ;;
     paper_a1) printf 'filter:\n  motion: {a1: 0.05}\n' ;;
+    paper_a4) printf 'filter:\n  motion: {a4: 0.1}\n' ;;
     defaults) printf '{}\n' ;;
     *) echo "localization_ablation: unknown variant '$1'" >&2; exit 2 ;;
   esac
