@@ -94,11 +94,12 @@ struct DriveNotFinished : InputError {
   using InputError::InputError;
 };
 
-// RecordRun into `out`'s file `name` (options.out is its staged path). A drive that does not
-// finish keeps what it recorded in the output (name.unfinished.swslog, named so in the error):
+// RecordRun into `out`'s file `name` (options.out is set to its staged path). A drive that does
+// not finish keeps what it recorded in the output (name.unfinished.swslog, named so in the error):
 // DriveNotFinished.
-RecordResult RecordKeepingUnfinished(const RecordOptions& options, io::OutputDirectory& out, const std::string& name,
+RecordResult RecordKeepingUnfinished(RecordOptions& options, io::OutputDirectory& out, const std::string& name,
                                      const std::function<void(double, double)>& progress) {
+  options.out = out.StagePath(name);
   try {
     return RecordRun(options, progress);
   } catch (const InputError& e) {
@@ -115,7 +116,6 @@ RecordResult RecordKeepingUnfinished(const RecordOptions& options, io::OutputDir
 
 // One world: its files, the map, the false landmarks and the chair's drives, staged under
 // WorldFolder(world_seed). `progress(units done)` counts 1 per recording or map build.
-
 PreparedWorld PrepareWorld(const LoadedScenario& scenario, uint64_t world_seed, io::OutputDirectory& out,
                            const std::function<void(const std::string&, double)>& progress) {
   const ScenarioSpec& s = scenario.spec;
@@ -141,7 +141,6 @@ PreparedWorld PrepareWorld(const LoadedScenario& scenario, uint64_t world_seed, 
     trike.world_spec = p.spec;
     trike.robot = "trike";
     trike.seed = s.map.trike_seed;
-    trike.out = out.StagePath(dir + "trike.swslog");
     RecordKeepingUnfinished(trike, out, dir + "trike.swslog",
                             [&](double done, double total) { progress("record trike lap", units + done / std::max(total, 1e-9)); });
     progress("build map", ++units);
@@ -196,7 +195,6 @@ PreparedWorld PrepareWorld(const LoadedScenario& scenario, uint64_t world_seed, 
     chair.sensors_off = s.drive.sensors_off;
     chair.max_sim_s = std::max(chair.max_sim_s, 1500.0 * s.drive.laps);
     const std::string name = fmt::format("drive_{}_{}", i + 1, s.drive.directions[i]);
-    chair.out = out.StagePath(dir + "drives/" + name + ".swslog");
     const std::string stage = fmt::format("record {} ({}/{})", name, i + 1, s.drive.directions.size());
     const RecordResult r = RecordKeepingUnfinished(chair, out, dir + "drives/" + name + ".swslog",
                                                    [&](double done, double total) { progress(stage, units + done / std::max(total, 1e-9)); });

@@ -29,6 +29,13 @@ int FindDestination(const worlds::World& world, const std::string& key) {
   throw InputError(fmt::format("unknown destination '{}' in world '{}'; destinations: {}", key, world.spec.name, known));
 }
 
+// Distance from p to the nearest of the path's sample points.
+double OffPath(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& p) {
+  double d = 1e9;
+  for (const Eigen::Vector2d& q : path) d = std::min(d, (q - p).norm());
+  return d;
+}
+
 constexpr double kThinPostRadius = 0.06;  // m, as the collision monitor has them
 constexpr double kCrawlSpeed = 0.25;      // m/s, picking a way through where nothing faster passes
 constexpr double kMaxCorrection = 0.6;    // 1/m, the footprint check's largest change of curvature
@@ -267,14 +274,12 @@ RouteDriver::Nearby RouteDriver::SceneryNear(const Eigen::Vector2d& xy, double t
   for (const Wall& w : walls_) {
     if (SegmentDistance(xy, w.a, w.b) < radius_m) near.walls.push_back(w);
   }
-  if (room_ < 1e8) {
-    // An open path's corridor goes on straight past its ends: a robot arriving at a destination
-    // may overrun it by its nose.
-    for (double ds = -radius_m; ds <= radius_m + 1e-9; ds += 0.1) {
-      const double at = s_ + ds;
-      const double clamped = path_.closed ? at : std::clamp(at, 0.0, length_);
-      near.path.push_back(path_.PointAt(clamped) + path_.TangentAt(clamped) * (at - clamped));
-    }
+  // An open path's corridor goes on straight past its ends: a robot arriving at a destination
+  // may overrun it by its nose.
+  for (double ds = -radius_m; ds <= radius_m + 1e-9; ds += 0.1) {
+    const double at = s_ + ds;
+    const double clamped = path_.closed ? at : std::clamp(at, 0.0, length_);
+    near.path.push_back(path_.PointAt(clamped) + path_.TangentAt(clamped) * (at - clamped));
   }
   return near;
 }
@@ -287,11 +292,7 @@ double RouteDriver::Clearance(const Rigid2d& map_from_base, const Nearby& near) 
   for (const worlds::AlignedBox2d& b : near.boxes) clear = std::min(clear, FootprintDistance(map_from_base, robot_, b));
   for (const Wall& w : near.walls) clear = std::min(clear, FootprintDistance(map_from_base, robot_, w.a, w.b));
   if (!near.path.empty()) {
-    for (const Eigen::Vector2d& corner : robot_.footprint.Corners(map_from_base)) {
-      double off = 1e9;
-      for (const Eigen::Vector2d& p : near.path) off = std::min(off, (p - corner).norm());
-      clear = std::min(clear, room_ - off);
-    }
+    for (const Eigen::Vector2d& corner : robot_.footprint.Corners(map_from_base)) clear = std::min(clear, room_ - OffPath(near.path, corner));
   }
   return clear;
 }
@@ -349,11 +350,7 @@ std::optional<RouteDriver::Arc> RouteDriver::CheckedArc(const Rigid2d& map_from_
   }
   std::vector<Eigen::Vector2d> local;  // the path near the robot, every 0.1 m
   for (double ds = -2.0; ds <= 6.0 + 1e-9; ds += 0.1) local.push_back(path_.PointAt(s_ + ds));
-  auto off_path = [&](const Eigen::Vector2d& p) {
-    double d = 1e9;
-    for (const Eigen::Vector2d& q : local) d = std::min(d, (q - p).norm());
-    return d;
-  };
+  auto off_path = [&](const Eigen::Vector2d& p) { return OffPath(local, p); };
   const double allowed = std::max(room_ - robot_.footprint.half_width_m, off_path(map_from_base.translation()));
   for (int i = 0; i < 3; ++i) {
     if (i > 0 && speeds[i] >= speeds[i - 1]) continue;

@@ -48,7 +48,6 @@ struct LogRecord {
 struct TimeRange {
   Time begin = Time::FromNanoseconds(std::numeric_limits<int64_t>::min());
   Time end = Time::FromNanoseconds(std::numeric_limits<int64_t>::max());
-  bool Contains(Time t) const { return t >= begin && t < end; }
 };
 
 // A forward pass over one or more streams in time order. Messages with equal stamps come in the

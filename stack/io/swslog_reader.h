@@ -8,17 +8,12 @@
 #pragma once
 
 #include <filesystem>
-#include <limits>
 #include <map>
 #include <memory>
-#include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
 
-#include "stack/common/time.h"
 #include "stack/io/recording.h"
-#include "stack/io/swslog.h"
 
 namespace sws::io {
 

@@ -454,8 +454,10 @@ TEST(MemoryRecording, ACopyOfALogReadsTheSame) {
     EXPECT_EQ(a.frame_id, b.frame_id);
     EXPECT_EQ(a.child_frame_id, b.child_frame_id);
     EXPECT_EQ(a.count, b.count);
-    if (a.count > 0) EXPECT_EQ(a.first, b.first);
-    if (a.count > 0) EXPECT_EQ(a.last, b.last);
+    if (a.count > 0) {
+      EXPECT_EQ(a.first, b.first);
+      EXPECT_EQ(a.last, b.last);
+    }
   }
   EXPECT_EQ(memory.duration().nanoseconds(), log.duration().nanoseconds());
   const std::vector<std::string> names = {"servo", "imu", "wheel_ticks", "ground_truth", "lidar_front"};
