@@ -7,6 +7,11 @@
 
 namespace sws::localization {
 
+bool SensorView::Sees(const Rigid2d& map_from_sensor, const Eigen::Vector3d& landmark) const {
+  const PredictedPole p = PredictPole(map_from_sensor, landmark);
+  return p.z(0) >= min_range_m && p.z(0) <= range_m && std::abs(p.z(1)) <= field_of_view_rad / 2;
+}
+
 PredictedPole PredictPole(const Rigid2d& map_from_sensor, const Eigen::Vector3d& landmark) {
   const Eigen::Vector2d d = landmark.head<2>() - map_from_sensor.translation();
   const double q = d.squaredNorm(), r = std::sqrt(q);

@@ -33,6 +33,21 @@ Eigen::Matrix3d PoleJacobianInPose(const Rigid2d& map_from_base, const Rigid2d& 
 // z - z_hat with the bearing wrapped.
 PoleMeasurement Innovation(const PoleMeasurement& z, const PoleMeasurement& z_hat);
 
+// A landmark's estimate: mean [x, y, s] and its covariance.
+struct LandmarkState {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+};
+
+// Where a sensor expects to see a landmark: at a range in [min_range_m, range_m] and a bearing
+// within the field of view, centred on the sensor's x axis.
+struct SensorView {
+  double min_range_m = 0.0;
+  double range_m = 8.0;
+  double field_of_view_rad = 4.71;
+  bool Sees(const Rigid2d& map_from_sensor, const Eigen::Vector3d& landmark) const;
+};
+
 struct PoleLikelihood {
   double weight = 0.0;         // Eq. 20
   double mahalanobis2 = 0.0;   // (z - z_j)' Q_j^-1 (z - z_j)

@@ -11,7 +11,14 @@
 namespace sws::localization {
 
 PoleParticleFilter::PoleParticleFilter(const LandmarkGrid& map, const PoleParticleFilterConfig& config, RandomStream random)
-    : map_(map), config_(config), random_(std::move(random)), motion_(config.motion), window_(config.health_window), fixes_(config.align_window_m) {
+    : map_(map),
+      config_(config),
+      random_(std::move(random)),
+      motion_(config.motion),
+      window_(config.health_window),
+      fixes_(config.align_window_m),
+      view_{config.expected_min_range_m, config.expected_range_m, config.field_of_view_rad},
+      reanchoring_(map, config.recovery, view_, config.max_range_m + 1.0) {
   observations_proposal_ = config.proposal == "observations";
   SWS_CHECK(!(observations_proposal_ && config.update_landmarks), "the observations proposal does not update landmarks");
   q_ = Eigen::Vector3d(config.range_sigma_m * config.range_sigma_m, config.bearing_sigma_rad * config.bearing_sigma_rad,
@@ -35,11 +42,10 @@ void PoleParticleFilter::Initialize(const Rigid2d& pose, const Eigen::Matrix3d& 
   motion_covariance_.setZero();
   window_.Clear();
   health_ = {};
-  miss_streak_ = 0;
   odometry_ = Rigid2d();
   travelled_m_ = 0.0;
   fixes_.Clear();
-  ForgetSinceFix();
+  reanchoring_.Clear();
 }
 
 void PoleParticleFilter::Predict(double v_mps, double omega_radps, double dt_s, bool slipping) {
@@ -56,7 +62,7 @@ void PoleParticleFilter::Predict(double v_mps, double omega_radps, double dt_s, 
   }
   slipping_ = slipping;
   odometry_ = DriveArc(odometry_, v_mps, omega_radps, dt_s);
-  since_fix_m_ += std::abs(v_mps * dt_s);
+  reanchoring_.Travel(std::abs(v_mps * dt_s));
   travelled_m_ += std::abs(v_mps * dt_s);
   if (observations_proposal_) {
     // The noise is carried, not sampled: it is drawn at the next correction, with the sightings.
@@ -124,13 +130,13 @@ int PoleParticleFilter::AssociateWithMotion(const Particle& particle, const Rigi
   return best;
 }
 
-PoleParticleFilter::LandmarkState PoleParticleFilter::Refined(const LandmarkState& s, const PoleMeasurement& z,
+LandmarkState PoleParticleFilter::Refined(const LandmarkState& s, const PoleMeasurement& z,
                                                               const PredictedPole& prediction, const PoleLikelihood& like) {
   const Eigen::Matrix3d gain = s.covariance * prediction.h.transpose() * like.innovation_covariance.inverse();
   return {s.mean + gain * Innovation(z, prediction.z), (Eigen::Matrix3d::Identity() - gain * prediction.h) * s.covariance};
 }
 
-PoleParticleFilter::LandmarkState PoleParticleFilter::StateOf(const Particle& p, int index) const {
+LandmarkState PoleParticleFilter::StateOf(const Particle& p, int index) const {
   if (p.overrides) {
     const auto it = p.overrides->find(index);
     if (it != p.overrides->end()) return it->second;
@@ -251,26 +257,11 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   }
   HealthWindow::Entry entry{health_.observations, health_.associated, {}, seen_landmarks, nis[top]};
   for (int j : nearby_)
-    if (InView(sensor, StateOf(best, j).mean)) entry.expected.push_back(j);
+    if (view_.Sees(sensor, StateOf(best, j).mean)) entry.expected.push_back(j);
   const int expected = static_cast<int>(entry.expected.size());
   health_.expected = expected;
-  std::vector<std::pair<const PoleMeasurement*, int>> near_misses;
-  std::vector<int> near;
-  const double recovery_radius = std::min(config_.recovery_radius_max_m,
-                                          config_.recovery_radius_m + config_.recovery_radius_growth * since_fix_m_);
-  for (const PoleMeasurement* z : unexplained) {
-    const Eigen::Vector2d at = SightedPoint(sensor, *z);
-    near.clear();
-    map_.Query(at, recovery_radius, &near);
-    for (int j : near) {
-      const LandmarkState l = StateOf(best, j);
-      const bool same_signature = std::abs((*z)(2) - l.mean(2)) <= 3.0 * std::sqrt(q_(2, 2) + l.covariance(2, 2));
-      if (same_signature && std::find(seen_landmarks.begin(), seen_landmarks.end(), j) == seen_landmarks.end())
-        near_misses.push_back({z, j});
-    }
-  }
-  if (health_.associated > 0) miss_streak_ = 0;
-  else if (expected > 0 && !near_misses.empty()) ++miss_streak_;
+  const ParticleMap best_map = MapOf(best);
+  const std::vector<Reanchoring::NearMiss> near_misses = reanchoring_.NearMisses(sensor, unexplained, seen_landmarks, q_(2, 2), best_map);
 
   window_.Add(std::move(entry));
   const HealthWindow::Summary summary = window_.Summarize();
@@ -298,22 +289,17 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
     if (!health_.lost) health_.alignments += Align();
   }
 
-  if (health_.associated > 0 && !health_.lost) {
-    ForgetSinceFix();
-  } else if (!usable.empty() && (since_fix_.empty() || (since_fix_.back().odometry.inverse() * odometry_).translation().norm() >=
-                                                           config_.recovery_scan_spacing_m)) {
-    Scan scan{odometry_, base_from_sensor, {}};
-    for (const PoleMeasurement* z : usable) scan.observations.push_back(*z);
-    since_fix_.push_back(std::move(scan));
-    while (static_cast<int>(since_fix_.size()) > config_.recovery_memory) since_fix_.pop_front();
-  }
-  const bool stuck = miss_streak_ >= config_.recovery_after_updates || health_.lost;
-  const bool map_unseen_for_recovery = map_unseen && expected_sum >= config_.recovery_min_expected;
-  if (stuck && map_unseen_for_recovery && since_fix_m_ >= config_.recovery_min_travel_m && !near_misses.empty() &&
-      config_.recovery_fraction > 0.0 && Reanchor(near_misses, base_from_sensor)) {
-    miss_streak_ = 0;
-    ForgetSinceFix();
-    ++health_.recoveries;
+  reanchoring_.Record(health_.associated, expected, !near_misses.empty(), health_.associated > 0 && !health_.lost, odometry_,
+                      base_from_sensor, usable);
+  if (reanchoring_.Due(health_.lost, map_unseen, expected_sum, !near_misses.empty())) {
+    // Among particles equally likely (every one unexplained), the last in weight order speaks.
+    const std::vector<size_t> order = OrderByWeight();
+    const Particle& likeliest = particles_[order.back()];
+    if (const std::optional<Rigid2d> pose =
+            reanchoring_.Hypothesis(near_misses, likeliest.pose, base_from_sensor, odometry_, MapOf(likeliest))) {
+      Redraw(*pose, order);
+      ++health_.recoveries;
+    }
   }
   if (!usable.empty() &&
       health_.effective_particles < config_.resample_ess_fraction * static_cast<double>(particles_.size()))
@@ -354,11 +340,6 @@ double PoleParticleFilter::DrawFromObservations(Particle& p, const Rigid2d& base
   return log_likelihood;
 }
 
-void PoleParticleFilter::ForgetSinceFix() {
-  since_fix_.clear();
-  since_fix_m_ = 0.0;
-}
-
 bool PoleParticleFilter::Align() {
   const std::optional<SightingFit> fit = fixes_.Fit(travelled_m_);
   if (!fit || fit->sightings < config_.align_min_sightings || fit->landmarks < config_.align_min_landmarks ||
@@ -390,87 +371,39 @@ bool PoleParticleFilter::Align() {
   return true;
 }
 
-bool PoleParticleFilter::InView(const Rigid2d& sensor, const Eigen::Vector3d& landmark) const {
-  const PredictedPole p = PredictPole(sensor, landmark);
-  return p.z(0) >= config_.expected_min_range_m && p.z(0) <= config_.expected_range_m && std::abs(p.z(1)) <= config_.field_of_view_rad / 2;
-}
-
-PoleParticleFilter::Explanation PoleParticleFilter::Explain(const Particle& owner, const Rigid2d& now) const {
-  std::vector<int> explained, expected, nearby;
-  Particle probe = owner;
-  Explanation out;
-  for (const Scan& scan : since_fix_) {
-    probe.pose = now * (odometry_.inverse() * scan.odometry);
-    const Rigid2d sensor = probe.pose * scan.base_from_sensor;
-    nearby.clear();
-    map_.Query(sensor.translation(), config_.max_range_m + 1.0, &nearby);
-    for (int j : nearby)
-      if (InView(sensor, StateOf(owner, j).mean)) expected.push_back(j);
-    for (const PoleMeasurement& z : scan.observations) {
-      PoleLikelihood like;
-      PredictedPole prediction;
-      const int j = Associate(probe, sensor, z, nearby, &like, &prediction);
-      if (j >= 0) explained.push_back(j);
-      out.log_weight += j >= 0 ? std::log(std::max(like.weight, 1e-300)) : clutter_log_weight_;
-    }
-  }
-  for (std::vector<int>* ids : {&explained, &expected}) {
-    std::sort(ids->begin(), ids->end());
-    ids->erase(std::unique(ids->begin(), ids->end()), ids->end());
-  }
-  out.explained = static_cast<int>(explained.size());
-  out.expected = static_cast<int>(expected.size());
+ParticleMap PoleParticleFilter::MapOf(const Particle& p) const {
+  ParticleMap out;
+  out.landmark = [this, &p](int j) { return StateOf(p, j); };
+  out.associate = [this, &p](const Rigid2d& sensor, const PoleMeasurement& z, const std::vector<int>& candidates, double* log_weight) {
+    PoleLikelihood like;
+    PredictedPole prediction;
+    const int j = Associate(p, sensor, z, candidates, &like, &prediction);
+    *log_weight = j >= 0 ? std::log(std::max(like.weight, 1e-300)) : clutter_log_weight_;
+    return j;
+  };
   return out;
 }
 
-bool PoleParticleFilter::Reanchor(const std::vector<std::pair<const PoleMeasurement*, int>>& near_misses,
-                                  const Rigid2d& base_from_sensor) {
+std::vector<size_t> PoleParticleFilter::OrderByWeight() const {
   std::vector<size_t> order(particles_.size());
   for (size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return particles_[a].log_weight < particles_[b].log_weight; });
+  return order;
+}
+
+void PoleParticleFilter::Redraw(const Rigid2d& pose, const std::vector<size_t>& order) {
+  // The least likely particles go; the new ones scatter around the pose by the sensor's noise
+  // at the range of the near misses.
   const Particle best = particles_[order.back()];
-
-  // The hypotheses: for each near miss and heading, the pose from which the sensor sees the
-  // landmark at exactly the observed range and bearing. The best explains the most distinct
-  // landmarks over the scans since the last fix, then has the highest weight.
-  const auto pose_seeing = [&](const PoleMeasurement& z, int j, double heading) {
-    const double sensor_heading = heading + base_from_sensor.rotation();
-    const Eigen::Vector2d sensor_xy =
-        StateOf(best, j).mean.head<2>() - z(0) * Eigen::Vector2d(std::cos(sensor_heading + z(1)), std::sin(sensor_heading + z(1)));
-    return Rigid2d(sensor_xy - Eigen::Rotation2Dd(heading) * base_from_sensor.translation(), heading);
-  };
-  const int steps = static_cast<int>(std::floor(config_.recovery_heading_span_rad / config_.recovery_heading_step_rad + 1e-9));
-  Rigid2d chosen;
-  Explanation best_explanation{-1, 0, 0.0};
-  for (const auto& [z, j] : near_misses) {
-    for (int s = -steps; s <= steps; ++s) {
-      const Rigid2d pose = pose_seeing(*z, j, best.pose.rotation() + s * config_.recovery_heading_step_rad);
-      const Explanation e = Explain(best, pose);
-      if (e.explained > best_explanation.explained ||
-          (e.explained == best_explanation.explained && e.log_weight > best_explanation.log_weight)) {
-        chosen = pose, best_explanation = e;
-      }
-    }
-  }
-  const double reach = config_.recovery_reach_m + config_.recovery_reach_per_m * since_fix_m_;
-  if ((chosen.translation() - best.pose.translation()).norm() > reach ||
-      best_explanation.explained < config_.recovery_min_landmarks ||
-      best_explanation.explained <= Explain(best, best.pose).explained ||
-      best_explanation.explained < config_.recovery_min_seen * best_explanation.expected)
-    return false;
-
-  // The least likely particles go; the new ones scatter around the hypothesis by the sensor's
-  // noise at the range of the near misses.
-  const size_t count = static_cast<size_t>(std::lround(config_.recovery_fraction * static_cast<double>(particles_.size())));
+  const size_t count = static_cast<size_t>(std::lround(config_.recovery.fraction * static_cast<double>(particles_.size())));
   for (size_t i = 0; i < count && i + 1 < order.size(); ++i) {
     Particle& p = particles_[order[i]];
     p = best;
-    p.pose = Rigid2d(chosen.translation() + config_.range_sigma_m * Eigen::Vector2d(random_.Normal(), random_.Normal()),
-                     chosen.rotation() + config_.bearing_sigma_rad * random_.Normal());
+    p.pose = Rigid2d(pose.translation() + config_.range_sigma_m * Eigen::Vector2d(random_.Normal(), random_.Normal()),
+                     pose.rotation() + config_.bearing_sigma_rad * random_.Normal());
   }
   // Every particle equally likely: the next observations decide.
   for (Particle& p : particles_) p.log_weight = -std::log(static_cast<double>(particles_.size()));
-  return true;
 }
 
 void PoleParticleFilter::Resample() {

@@ -13,32 +13,14 @@
 // Health looks both ways: the share of observations the map explains (low with clutter, a
 // thinned map, or when lost) and the share of the map's landmarks in view that were seen (low
 // with occlusion, or when lost). Lost needs both low: clutter alone or occlusion alone is not.
-// Re-anchoring (sensor resetting, Lenser and Veloso 2000): a wheel slip or a long coast can leave
-// the whole particle set off by more than the association gate, so that no particle ever
-// associates again. It is tried when the most likely particle associated nothing for
-// recovery_after_updates updates with observations (or the chair is lost), an observation lies
-// within the recovery radius of a map landmark of the same signature ("near miss": the radius
-// grows with the distance driven since the last fix, as the odometry drifts), and most of the
-// distinct landmarks expected in view over the health window (at least recovery_min_expected of
-// them: one pole the lidar misses is not enough) went unseen. Each near miss, at headings around
-// the most likely particle's, gives a hypothesis: the pose that makes it an exact sighting. A
-// hypothesis is tested against every scan since the filter last had a fix, carried to it by the
-// odometry; the best one is taken only if it explains at least recovery_min_landmarks distinct
-// landmarks, more than the present estimate does (an unmapped pole beside a mapped one explains
-// one), and at least recovery_min_seen of those it expects in view (a pose that lines up two
-// poles by chance expects many more it never sees); then a share of the particles is redrawn
-// around it. Nothing is tried before the chair has driven recovery_min_travel_m since its last
-// fix: odometry cannot drift while the chair stands, but a crowd around it can hide every pole
-// and stand where a hypothesis wants poles. For the same reason a hypothesis farther from the
-// estimate than recovery_reach_m plus recovery_reach_per_m of the distance driven since the fix
-// is not taken (among 160 people, 1.3 m after a stop, one lay 1.9 m off).
+// Re-anchoring (sensor resetting, reanchoring.h) redraws part of the set around a pose that
+// explains the scans since the last fix, when the set has lost the map.
 // Two additions keep the heading where mapped poles are few (docs/localization.md): the motion
 // noise's mean is taken out at each prediction, so the estimate follows the odometry while it
 // coasts, and the set is aligned on the pose that the sightings of the last tens of metres give
 // when fitted through the odometry as one rigid body (sighting_window.h).
 #pragma once
 
-#include <deque>
 #include <map>
 #include <memory>
 #include <unordered_map>
@@ -50,6 +32,7 @@
 #include "stack/localization/health_window.h"
 #include "stack/localization/landmark_grid.h"
 #include "stack/localization/pole_observation.h"
+#include "stack/localization/reanchoring.h"
 #include "stack/localization/sighting_window.h"
 #include "stack/localization/velocity_motion_model.h"
 
@@ -122,23 +105,7 @@ struct PoleParticleFilterConfig {
   double expected_min_range_m = 0.0;
   double expected_range_m = 8.0;
   double field_of_view_rad = 4.71;  // the nodding Hokuyo's 270 degrees
-  // Re-anchoring (see above); recovery_fraction 0 turns it off.
-  int recovery_after_updates = 3;
-  int recovery_min_expected = 2;  // distinct landmarks expected (and mostly unseen) over the window
-  double recovery_min_travel_m = 1.0;      // driven since the last fix (odometry)
-  double recovery_reach_m = 0.5;           // a hypothesis' distance from the estimate, at most ...
-  double recovery_reach_per_m = 0.5;       // ... plus this per metre driven since the last fix
-  double recovery_radius_m = 1.5;          // the near-miss radius right after a fix ...
-  double recovery_radius_growth = 0.05;    // ... growing by this per metre driven without one ...
-  double recovery_radius_max_m = 5.0;      // ... up to this
-  int recovery_min_landmarks = 3;          // distinct landmarks a hypothesis must explain
-  double recovery_heading_span_rad = 0.1;  // hypotheses at headings within this of the estimate's
-  double recovery_heading_step_rad = 0.02;
-  double recovery_min_seen = 0.5;          // of the distinct landmarks a hypothesis expects in view, the share it must explain
-  int recovery_memory = 20;                // scans kept since the last fix, at most ...
-  double recovery_scan_spacing_m = 0.1;    // ... each this far from the one before (a standing
-                                           // chair keeps one view of the people around it)
-  double recovery_fraction = 0.5;
+  ReanchoringConfig recovery;  // re-anchoring (reanchoring.h): keys recovery_*
   // Alignment on the sighting window (sighting_window.h): the most likely particle's sightings
   // over the last align_window_m, fitted as one rigid body through the odometry, give the pose
   // with a heading good to a few mrad where the filter's own, held only by the last few
@@ -188,21 +155,7 @@ struct PoleParticleFilterConfig {
     a("expected_min_range_m", expected_min_range_m, {0.0, 1000.0});
     a("expected_range_m", expected_range_m, {0.1, 1000.0});
     a("field_of_view_rad", field_of_view_rad, {0.01, 6.3});
-    a("recovery_after_updates", recovery_after_updates, {1, 100000});
-    a("recovery_min_expected", recovery_min_expected, {1, 100000});
-    a("recovery_min_travel_m", recovery_min_travel_m, {0.0, 1000.0});
-    a("recovery_reach_m", recovery_reach_m, {0.0, 1000.0});
-    a("recovery_reach_per_m", recovery_reach_per_m, {0.0, 1000.0});
-    a("recovery_radius_m", recovery_radius_m, {0.0, 100.0});
-    a("recovery_radius_growth", recovery_radius_growth, {0.0, 10.0});
-    a("recovery_radius_max_m", recovery_radius_max_m, {0.0, 100.0});
-    a("recovery_min_landmarks", recovery_min_landmarks, {1, 100000});
-    a("recovery_heading_span_rad", recovery_heading_span_rad, {0.0, 3.2});
-    a("recovery_heading_step_rad", recovery_heading_step_rad, {1e-4, 3.2});
-    a("recovery_min_seen", recovery_min_seen, {0.0, 1.0});
-    a("recovery_memory", recovery_memory, {1, 100000});
-    a("recovery_scan_spacing_m", recovery_scan_spacing_m, {0.0, 100.0});
-    a("recovery_fraction", recovery_fraction, {0.0, 1.0});
+    recovery.Visit(a);
     a("align_window_m", align_window_m, {0.0, 10000.0});
     a("align_min_sightings", align_min_sightings, {1, 100000});
     a("align_min_landmarks", align_min_landmarks, {2, 100000});
@@ -251,10 +204,6 @@ class PoleParticleFilter {
   int particle_count() const { return static_cast<int>(particles_.size()); }
 
  private:
-  struct LandmarkState {
-    Eigen::Vector3d mean;
-    Eigen::Matrix3d covariance;
-  };
   using Overrides = std::map<int, LandmarkState>;  // landmark index -> this particle's estimate
   struct Particle {
     Rigid2d pose;
@@ -282,22 +231,13 @@ class PoleParticleFilter {
   int AssociateWithMotion(const Particle& particle, const Rigid2d& base_from_sensor, const PoleMeasurement& z,
                           const std::vector<int>& candidates, PoleLikelihood* like, PredictedPole* prediction) const;
   void Resample();
-  // Tests the re-anchoring hypotheses the near misses give; if one passes, redraws the least
-  // likely particles around it and returns true.
-  bool Reanchor(const std::vector<std::pair<const PoleMeasurement*, int>>& near_misses, const Rigid2d& base_from_sensor);
-  void ForgetSinceFix();  // at a fix (or a start): no scans and no distance since it
+  // The most likely particle's map, for re-anchoring.
+  ParticleMap MapOf(const Particle& p) const;
+  std::vector<size_t> OrderByWeight() const;  // particle indices, least likely first
+  // Re-anchoring took `pose`: the least likely particles (`order`: OrderByWeight) are redrawn around it.
+  void Redraw(const Rigid2d& pose, const std::vector<size_t>& order);
   // Moves the set onto the sighting window's pose if its fit passes and the mean is off it (align_* above); true if it did.
   bool Align();
-  // Whether a landmark [x, y, s] is expected in view of the sensor (expected_range_m, field_of_view_rad).
-  bool InView(const Rigid2d& sensor, const Eigen::Vector3d& landmark) const;
-  // How well a pose explains the scans since the last fix, seen from the poses the odometry
-  // gives back from `now` (the pose at the latest scan) on `owner`'s map.
-  struct Explanation {
-    int explained = 0;      // distinct landmarks associated
-    int expected = 0;       // distinct landmarks in view
-    double log_weight = 0;  // Eq. 20 summed over the observations (the clutter weight when unexplained)
-  };
-  Explanation Explain(const Particle& owner, const Rigid2d& now) const;
 
   const LandmarkGrid& map_;
   std::unordered_map<int, int> index_of_id_;  // map landmark id -> index in map_
@@ -311,7 +251,6 @@ class PoleParticleFilter {
   LocalizationHealth health_;
   HealthWindow window_;  // the last health_window updates
   bool slipping_ = false;  // the last prediction was during a wheel slip
-  int miss_streak_ = 0;  // updates in a row with near misses and no association
   Rigid2d odometry_;     // the odometry (v, omega) integrated since Initialize, noise-free
   double travelled_m_ = 0.0;  // its distance
   SightingWindow fixes_;      // the most likely particle's sightings while not lost, in odometry_'s frame
@@ -319,12 +258,8 @@ class PoleParticleFilter {
   // covariance of its noise, both in the frame of the pose at that correction.
   Rigid2d since_correction_;
   Eigen::Matrix3d motion_covariance_ = Eigen::Matrix3d::Zero();
-  struct Scan {
-    Rigid2d odometry, base_from_sensor;
-    std::vector<PoleMeasurement> observations;
-  };
-  std::deque<Scan> since_fix_;  // scans with observations since the estimate last associated while not lost
-  double since_fix_m_ = 0.0;    // odometry distance since then
+  SensorView view_;  // where landmarks are expected in view (expected_*, field_of_view_rad)
+  Reanchoring reanchoring_;
   std::vector<int> nearby_;                            // scratch
 };
 

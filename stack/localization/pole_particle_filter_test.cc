@@ -110,7 +110,7 @@ TEST(PoleParticleFilter, ReanchorsAfterAnUnnoticedSlipOfOneAndAHalfMetres) {
   // Within 5 s the filter is back within 10 cm, and stays there.
   for (size_t k = 200; k < run.position_error_m.size(); ++k) ASSERT_LT(run.position_error_m[k], 0.10) << "at " << k * 0.1 << " s";
   PoleParticleFilterConfig no_recovery;
-  no_recovery.recovery_fraction = 0.0;
+  no_recovery.recovery.fraction = 0.0;
   const DriveResult stuck = Drive(truth, map, Rigid2d(), 64, no_recovery, 150, Rigid2d(1.5, 0.0, 0.0));
   EXPECT_GT(stuck.position_error_m.back(), 0.8) << "without re-anchoring the filter should stay off";
 }
@@ -149,8 +149,8 @@ TEST(PoleParticleFilter, AnUnmappedPoleBesideAMappedOneDoesNotPullAnAccurateFilt
   const DriveResult run = Drive(truth, map, Rigid2d(), 65, {}, -1, Rigid2d(), truck);
   for (size_t k = 100; k < run.position_error_m.size(); ++k) ASSERT_LT(run.position_error_m[k], 0.15) << "at " << k * 0.1 << " s";
   PoleParticleFilterConfig credulous;
-  credulous.recovery_min_landmarks = 1;
-  credulous.recovery_min_seen = 0.0;
+  credulous.recovery.min_landmarks = 1;
+  credulous.recovery.min_seen = 0.0;
   const DriveResult pulled = Drive(truth, map, Rigid2d(), 65, credulous, -1, Rigid2d(), truck);
   // The control: there the estimate sits between the two poses, 0.4-0.5 m off, until the truck
   // has gone.
@@ -183,8 +183,8 @@ TEST(PoleParticleFilter, PeopleAroundAStoppedChairDoNotPullItOff) {
   for (size_t k = 100; k < run.position_error_m.size(); ++k) ASSERT_LT(run.position_error_m[k], 0.15) << "at " << k * 0.1 << " s";
   // The control, with re-anchoring allowed while standing and at any distance: pulled off.
   PoleParticleFilterConfig anywhere;
-  anywhere.recovery_min_travel_m = 0.0;
-  anywhere.recovery_reach_m = 100.0;
+  anywhere.recovery.min_travel_m = 0.0;
+  anywhere.recovery.reach_m = 100.0;
   const DriveResult pulled = Drive(truth, map, Rigid2d(), 66, anywhere, -1, Rigid2d(), crowd, stop);
   EXPECT_GT(*std::max_element(pulled.position_error_m.begin() + 100, pulled.position_error_m.begin() + 190), 1.0)
       << "the scene should be one that fools a re-anchoring without the travel and reach gates";
