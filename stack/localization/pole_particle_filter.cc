@@ -300,6 +300,14 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
       Redraw(*pose, order);
       ++health_.recoveries;
     }
+  } else if (reanchoring_.AmbiguityDue(health_.lost, !near_misses.empty())) {
+    const std::vector<size_t> order = OrderByWeight();
+    const Particle& likeliest = particles_[order.back()];
+    if (const std::optional<Rigid2d> pose =
+            reanchoring_.Alternative(near_misses, likeliest.pose, base_from_sensor, odometry_, MapOf(likeliest))) {
+      Redraw(*pose, order);
+      ++health_.recoveries;
+    }
   }
   if (!usable.empty() &&
       health_.effective_particles < config_.resample_ess_fraction * static_cast<double>(particles_.size()))

@@ -151,6 +151,7 @@ TEST(PoleParticleFilter, AnUnmappedPoleBesideAMappedOneDoesNotPullAnAccurateFilt
   PoleParticleFilterConfig credulous;
   credulous.recovery.min_landmarks = 1;
   credulous.recovery.min_seen = 0.0;
+  credulous.recovery.ambiguity_after_updates = 0;  // the test of the estimate against the recent scans would find the way back
   const DriveResult pulled = Drive(truth, map, Rigid2d(), 65, credulous, -1, Rigid2d(), truck);
   // The control: there the estimate sits between the two poses, 0.4-0.5 m off, until the truck
   // has gone.
@@ -318,6 +319,57 @@ TEST(PoleParticleFilter, IdAssociationTakesTheNamedLandmark) {
   };
   EXPECT_LT((run({10, 11, 12}).translation() - truth.translation()).norm(), 0.2);
   EXPECT_GT((run({}).translation() - truth.translation()).norm(), 1.0) << "by geometry the sightings fit the wrong posts";
+}
+
+}  // namespace
+}  // namespace sws::localization
+
+namespace sws::localization {
+namespace {
+
+// A street whose poles stand in threes 0.7 m apart (a meter, a tree, a hydrant), one triple
+// every 12 m on the right, and a mapped row on the left every 9 m; the first pole of each triple
+// is not in the map (half the landmarks gone, as in Fig. 16). A particle one pole ahead explains
+// the unmapped pole by the mapped one behind it.
+TEST(PoleParticleFilter, AStartAmongUnmappedPolesDoesNotLockOnePoleAlong) {
+  std::vector<MapLandmark> truth, mapped;
+  int id = 0;
+  for (double x = 4.0; x <= 150.0; x += 12.0)
+    for (int k = 0; k < 3; ++k) {
+      MapLandmark l;
+      l.id = id++;
+      l.mean = Eigen::Vector3d(x + 0.7 * k, -2.5, 0.10 + 0.01 * k);
+      l.covariance = Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.01 * 0.01).asDiagonal();
+      truth.push_back(l);
+      if (k > 0) mapped.push_back(l);
+    }
+  for (double x = 0.0; x <= 150.0; x += 9.0) {
+    MapLandmark l;
+    l.id = id++;
+    l.mean = Eigen::Vector3d(x, 3.0, 0.2);
+    l.covariance = Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.01 * 0.01).asDiagonal();
+    truth.push_back(l);
+    mapped.push_back(l);
+  }
+  const LandmarkGrid map(mapped);
+  // The hydrants, short, are found only from 2 s on.
+  const Visibility hydrants_late = [&](int step, size_t index) { return step >= 20 || index >= 39 || index % 3 != 2; };
+  // Runs of 20 seeds (a start 0.5 m and 0.1 rad uncertain) with the error above 0.5 m for 3 s.
+  const auto failures = [&](const PoleParticleFilterConfig& config) {
+    int failed = 0;
+    for (uint64_t seed = 1; seed <= 20; ++seed) {
+      const DriveResult run = Drive(truth, map, Rigid2d(), 100 + seed, config, -1, Rigid2d(), hydrants_late);
+      int streak = 0, longest = 0;
+      for (double e : run.position_error_m) longest = std::max(longest, streak = e > 0.5 ? streak + 1 : 0);
+      failed += longest >= 30;
+    }
+    return failed;
+  };
+  PoleParticleFilterConfig stuck_only;  // re-anchoring only when nothing is associated
+  stuck_only.recovery.ambiguity_after_updates = 0;
+  EXPECT_GE(failures(stuck_only), 5) << "the scene should be one that locks a filter one pole along";
+  const int failed = failures({});
+  EXPECT_EQ(failed, 0);
 }
 
 }  // namespace

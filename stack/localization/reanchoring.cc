@@ -11,6 +11,8 @@ Reanchoring::Reanchoring(const LandmarkGrid& map, const ReanchoringConfig& confi
 void Reanchoring::Clear() {
   Forget();
   miss_streak_ = 0;
+  recent_.clear();
+  ambiguity_streak_ = 0;
 }
 
 void Reanchoring::Forget() {
@@ -40,15 +42,21 @@ void Reanchoring::Record(int associated, int expected, bool near_misses, bool fi
                          const Rigid2d& base_from_sensor, const std::vector<const PoleMeasurement*>& observations) {
   if (associated > 0) miss_streak_ = 0;
   else if (expected > 0 && near_misses) ++miss_streak_;
-  if (fixed) {
-    Forget();
-  } else if (!observations.empty() &&
-             (since_fix_.empty() || (since_fix_.back().odometry.inverse() * odometry).translation().norm() >= config_.scan_spacing_m)) {
-    Scan scan{odometry, base_from_sensor, {}};
-    for (const PoleMeasurement* z : observations) scan.observations.push_back(*z);
-    since_fix_.push_back(std::move(scan));
-    while (static_cast<int>(since_fix_.size()) > config_.memory) since_fix_.pop_front();
-  }
+  ambiguity_streak_ = associated > 0 && near_misses ? ambiguity_streak_ + 1 : 0;
+  if (fixed) Forget();
+  else Keep(since_fix_, odometry, base_from_sensor, observations);
+  if (config_.ambiguity_after_updates > 0) Keep(recent_, odometry, base_from_sensor, observations);
+}
+
+void Reanchoring::Keep(std::deque<Scan>& scans, const Rigid2d& odometry, const Rigid2d& base_from_sensor,
+                       const std::vector<const PoleMeasurement*>& observations) const {
+  if (observations.empty() ||
+      (!scans.empty() && (scans.back().odometry.inverse() * odometry).translation().norm() < config_.scan_spacing_m))
+    return;
+  Scan scan{odometry, base_from_sensor, {}};
+  for (const PoleMeasurement* z : observations) scan.observations.push_back(*z);
+  scans.push_back(std::move(scan));
+  while (static_cast<int>(scans.size()) > config_.memory) scans.pop_front();
 }
 
 bool Reanchoring::Due(bool lost, bool map_unseen, int expected_over_window, bool near_misses) const {
@@ -57,10 +65,11 @@ bool Reanchoring::Due(bool lost, bool map_unseen, int expected_over_window, bool
          near_misses && config_.fraction > 0.0;
 }
 
-Reanchoring::Explanation Reanchoring::Explain(const Rigid2d& now, const Rigid2d& odometry, const ParticleMap& particle) const {
+Reanchoring::Explanation Reanchoring::Explain(const std::deque<Scan>& scans, const Rigid2d& now, const Rigid2d& odometry,
+                                              const ParticleMap& particle) const {
   std::vector<int> explained, expected, nearby;
   Explanation out;
-  for (const Scan& scan : since_fix_) {
+  for (const Scan& scan : scans) {
     const Rigid2d pose = now * (odometry.inverse() * scan.odometry);
     const Rigid2d sensor = pose * scan.base_from_sensor;
     nearby.clear();
@@ -83,11 +92,12 @@ Reanchoring::Explanation Reanchoring::Explain(const Rigid2d& now, const Rigid2d&
   return out;
 }
 
-std::optional<Rigid2d> Reanchoring::Hypothesis(const std::vector<NearMiss>& near_misses, const Rigid2d& estimate,
-                                               const Rigid2d& base_from_sensor, const Rigid2d& odometry, const ParticleMap& particle) {
+std::pair<Rigid2d, Reanchoring::Explanation> Reanchoring::Best(const std::deque<Scan>& scans, const std::vector<NearMiss>& near_misses,
+                                                               const Rigid2d& estimate, const Rigid2d& base_from_sensor,
+                                                               const Rigid2d& odometry, const ParticleMap& particle) const {
   // The hypotheses: for each near miss and heading, the pose from which the sensor sees the
   // landmark at exactly the observed range and bearing. The best explains the most distinct
-  // landmarks over the scans since the last fix, then has the highest weight.
+  // landmarks over the scans, then has the highest weight.
   const auto pose_seeing = [&](const PoleMeasurement& z, int j, double heading) {
     const double sensor_heading = heading + base_from_sensor.rotation();
     const Eigen::Vector2d sensor_xy =
@@ -100,16 +110,37 @@ std::optional<Rigid2d> Reanchoring::Hypothesis(const std::vector<NearMiss>& near
   for (const NearMiss& miss : near_misses) {
     for (int s = -steps; s <= steps; ++s) {
       const Rigid2d pose = pose_seeing(*miss.observation, miss.landmark, estimate.rotation() + s * config_.heading_step_rad);
-      const Explanation e = Explain(pose, odometry, particle);
+      const Explanation e = Explain(scans, pose, odometry, particle);
       if (e.explained > best.explained || (e.explained == best.explained && e.log_weight > best.log_weight)) chosen = pose, best = e;
     }
   }
+  return {chosen, best};
+}
+
+std::optional<Rigid2d> Reanchoring::Hypothesis(const std::vector<NearMiss>& near_misses, const Rigid2d& estimate,
+                                               const Rigid2d& base_from_sensor, const Rigid2d& odometry, const ParticleMap& particle) {
+  const auto [chosen, best] = Best(since_fix_, near_misses, estimate, base_from_sensor, odometry, particle);
   const double reach = config_.reach_m + config_.reach_per_m * since_fix_m_;
   if ((chosen.translation() - estimate.translation()).norm() > reach || best.explained < config_.min_landmarks ||
-      best.explained <= Explain(estimate, odometry, particle).explained || best.explained < config_.min_seen * best.expected)
+      best.explained <= Explain(since_fix_, estimate, odometry, particle).explained || best.explained < config_.min_seen * best.expected)
     return std::nullopt;
   miss_streak_ = 0;
   Forget();
+  return chosen;
+}
+
+bool Reanchoring::AmbiguityDue(bool lost, bool near_misses) const {
+  return config_.ambiguity_after_updates > 0 && !lost && near_misses && ambiguity_streak_ >= config_.ambiguity_after_updates &&
+         config_.fraction > 0.0;
+}
+
+std::optional<Rigid2d> Reanchoring::Alternative(const std::vector<NearMiss>& near_misses, const Rigid2d& estimate,
+                                                const Rigid2d& base_from_sensor, const Rigid2d& odometry, const ParticleMap& particle) {
+  const auto [chosen, best] = Best(recent_, near_misses, estimate, base_from_sensor, odometry, particle);
+  if ((chosen.translation() - estimate.translation()).norm() > config_.radius_m || best.explained < config_.min_landmarks ||
+      best.explained <= Explain(recent_, estimate, odometry, particle).explained || best.explained < config_.min_seen * best.expected)
+    return std::nullopt;
+  ambiguity_streak_ = 0;
   return chosen;
 }
 

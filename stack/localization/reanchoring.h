@@ -16,7 +16,14 @@
 // pole and stand where a hypothesis wants poles. For the same reason a hypothesis farther from
 // the estimate than reach_m plus reach_per_m of the distance driven since the fix is not taken
 // (among 160 people, 1.3 m after a stop, one lay 1.9 m off).
-// This class keeps the scans since the last fix and decides; the filter redraws its particles
+// A set can also lock onto a wrong pose that still explains some sightings: started among poles
+// 0.7 m apart with half of them unmapped, a pose one pole along explains the unmapped pole by the
+// mapped one behind it, and no particle is left where the truth is. So while the most likely
+// particle keeps leaving sightings unexplained that have near misses (ambiguity_after_updates
+// updates in a row), the same hypotheses are tested against the last `memory` scans, fixes or
+// not, and one within radius_m of the estimate is taken when it explains more distinct landmarks
+// over them than the estimate does (and min_landmarks, min_seen as above).
+// This class keeps the scans since the last fix and the recent ones, and decides; the filter redraws its particles
 // around the pose it returns (pole_particle_filter.h).
 #pragma once
 
@@ -51,6 +58,7 @@ struct ReanchoringConfig {
   int memory = 20;               // scans kept since the last fix, at most ...
   double scan_spacing_m = 0.1;   // ... each this far from the one before (a standing chair keeps one view of the people around it)
   double fraction = 0.5;         // of the particles redrawn around a hypothesis taken; 0 turns re-anchoring off
+  int ambiguity_after_updates = 3;  // updates in a row with unexplained near misses; 0: never tested while associating
 
   template <class A>
   void Visit(A& a) {
@@ -69,6 +77,7 @@ struct ReanchoringConfig {
     a("recovery_memory", memory, {1, 100000});
     a("recovery_scan_spacing_m", scan_spacing_m, {0.0, 100.0});
     a("recovery_fraction", fraction, {0.0, 1.0});
+    a("recovery_ambiguity_after_updates", ambiguity_after_updates, {0, 100000});
   }
 };
 
@@ -119,6 +128,13 @@ class Reanchoring {
   std::optional<Rigid2d> Hypothesis(const std::vector<NearMiss>& near_misses, const Rigid2d& estimate,
                                     const Rigid2d& base_from_sensor, const Rigid2d& odometry, const ParticleMap& particle);
 
+  // Whether the estimate, while not lost, has left near misses unexplained long enough to test
+  // the hypotheses against the recent scans (see above).
+  bool AmbiguityDue(bool lost, bool near_misses) const;
+  // The pose of a hypothesis that explains the recent scans better than the estimate, if any.
+  std::optional<Rigid2d> Alternative(const std::vector<NearMiss>& near_misses, const Rigid2d& estimate,
+                                     const Rigid2d& base_from_sensor, const Rigid2d& odometry, const ParticleMap& particle);
+
   const ReanchoringConfig& config() const { return config_; }
 
  private:
@@ -129,20 +145,28 @@ class Reanchoring {
     int expected = 0;       // distinct landmarks in view
     double log_weight = 0;  // summed over the observations
   };
-  Explanation Explain(const Rigid2d& now, const Rigid2d& odometry, const ParticleMap& particle) const;
+  struct Scan {
+    Rigid2d odometry, base_from_sensor;
+    std::vector<PoleMeasurement> observations;
+  };
+  Explanation Explain(const std::deque<Scan>& scans, const Rigid2d& now, const Rigid2d& odometry, const ParticleMap& particle) const;
+  // The hypothesis that best explains `scans`, with its explanation.
+  std::pair<Rigid2d, Explanation> Best(const std::deque<Scan>& scans, const std::vector<NearMiss>& near_misses, const Rigid2d& estimate,
+                                       const Rigid2d& base_from_sensor, const Rigid2d& odometry, const ParticleMap& particle) const;
+  // Keeps the scan in `scans` if it lies scan_spacing_m from the last, at most `memory` of them.
+  void Keep(std::deque<Scan>& scans, const Rigid2d& odometry, const Rigid2d& base_from_sensor,
+            const std::vector<const PoleMeasurement*>& observations) const;
   void Forget();  // at a fix: no scans and no distance since it
 
   const LandmarkGrid& map_;
   ReanchoringConfig config_;
   SensorView view_;
   double query_radius_m_;
-  struct Scan {
-    Rigid2d odometry, base_from_sensor;
-    std::vector<PoleMeasurement> observations;
-  };
   std::deque<Scan> since_fix_;  // scans with observations since the estimate last associated while not lost
   double since_fix_m_ = 0.0;    // odometry distance since then
   int miss_streak_ = 0;         // updates in a row with near misses and no association
+  std::deque<Scan> recent_;     // the last scans with observations, fixes or not
+  int ambiguity_streak_ = 0;    // updates in a row with associations and unexplained near misses
 };
 
 }  // namespace sws::localization
