@@ -32,5 +32,21 @@ TEST(HealthWindow, ForgetsUpdatesOlderThanItsLength) {
   EXPECT_EQ(w.Summarize().observations, 0);
 }
 
+TEST(HealthWindow, LostNeedsBothTheObservationsUnexplainedAndTheMapUnseen) {
+  HealthWindow clutter(20), occluded(20), lost(20);
+  for (int k = 0; k < 10; ++k) {
+    clutter.Add({3, 1, {5, 6}, {5, 6}, 1.0});  // people at a crossing: most unexplained, the map's poles seen
+    occluded.Add({1, 1, {5, 6, 7}, {5}, 1.0});  // a truck hides two of three poles: what is seen is explained
+    lost.Add({2, 0, {5, 6}, {}, 0.0});
+  }
+  const auto is_lost = [](const HealthWindow& w) { return w.Summarize().lost(10, 0.3, 2, 0.3); };
+  EXPECT_FALSE(is_lost(clutter));
+  EXPECT_FALSE(is_lost(occluded));
+  EXPECT_TRUE(is_lost(lost));
+  HealthWindow one_pole(20);
+  for (int k = 0; k < 10; ++k) one_pole.Add({2, 0, {5}, {}, 0.0});
+  EXPECT_FALSE(is_lost(one_pole)) << "one landmark expected is not enough to call the chair lost";
+}
+
 }  // namespace
 }  // namespace sws::localization

@@ -269,10 +269,8 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   health_.associated_fraction = summary.associated_fraction;
   health_.seen_fraction = summary.seen_fraction;
   health_.mean_nis = summary.mean_nis;
-  const bool unexplained_observations =
-      summary.observations >= config_.lost_min_observations && health_.associated_fraction < config_.lost_min_associated;
-  const bool map_unseen = health_.seen_fraction < config_.lost_min_seen;
-  health_.lost = unexplained_observations && map_unseen && expected_sum >= config_.lost_min_expected;
+  const bool map_unseen = summary.map_unseen(config_.lost_min_seen);
+  health_.lost = summary.lost(config_.lost_min_observations, config_.lost_min_associated, config_.lost_min_expected, config_.lost_min_seen);
 
   // The sighting window: the fixes while not lost, and the set aligned on it.
   if (config_.align_window_m > 0.0) {
