@@ -136,9 +136,10 @@ bool Reanchoring::AmbiguityDue(bool lost, bool near_misses) const {
 
 std::optional<Rigid2d> Reanchoring::Alternative(const std::vector<NearMiss>& near_misses, const Rigid2d& estimate,
                                                 const Rigid2d& base_from_sensor, const Rigid2d& odometry, const ParticleMap& particle) {
+  const Explanation present = Explain(recent_, estimate, odometry, particle);
   const auto [chosen, best] = Best(recent_, near_misses, estimate, base_from_sensor, odometry, particle);
   if ((chosen.translation() - estimate.translation()).norm() > config_.radius_m || best.explained < config_.min_landmarks ||
-      best.explained <= Explain(recent_, estimate, odometry, particle).explained || best.explained < config_.min_seen * best.expected)
+      best.explained <= present.explained || best.log_weight <= present.log_weight || best.explained < config_.min_seen * best.expected)
     return std::nullopt;
   ambiguity_streak_ = 0;
   return chosen;

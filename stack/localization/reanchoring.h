@@ -22,7 +22,10 @@
 // particle keeps leaving sightings unexplained that have near misses (ambiguity_after_updates
 // updates in a row), the same hypotheses are tested against the last `memory` scans, fixes or
 // not, and one within radius_m of the estimate is taken when it explains more distinct landmarks
-// over them than the estimate does (and min_landmarks, min_seen as above).
+// over them than the estimate does and a higher weight (Eq. 20 over every sighting in them, the
+// clutter weight for those unexplained), and min_landmarks, min_seen as above: one more distinct
+// landmark bought with fewer sightings explained is no better evidence than the estimate (tuning
+// world 2 with every landmark: without the weight, five such trades in a run, 0.07 -> 0.62 m).
 // This class keeps the scans since the last fix and the recent ones, and decides; the filter redraws its particles
 // around the pose it returns (pole_particle_filter.h).
 #pragma once
