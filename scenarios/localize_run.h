@@ -23,7 +23,7 @@
 namespace sws::scenarios {
 
 struct LocalizeConfig {
-  localization::PoleParticleFilterConfig filter;  // a chair log's
+  localization::PoleParticleFilterConfig filter = localization::ChairFilterDefaults();  // a chair log's
   // A range-bearing log's; the log's sensor and odometry description sets its noise and reach.
   localization::PoleParticleFilterConfig range_bearing_filter = localization::RangeBearingFilterDefaults();
   perception::SweepPoleSegmentationConfig segmentation;

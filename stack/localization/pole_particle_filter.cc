@@ -10,6 +10,12 @@
 
 namespace sws::localization {
 
+PoleParticleFilterConfig ChairFilterDefaults() {
+  PoleParticleFilterConfig c;
+  c.start_particles = 600;
+  return c;
+}
+
 PoleParticleFilter::PoleParticleFilter(const LandmarkGrid& map, const PoleParticleFilterConfig& config, RandomStream random)
     : map_(map),
       config_(config),
@@ -30,11 +36,13 @@ PoleParticleFilter::PoleParticleFilter(const LandmarkGrid& map, const PolePartic
 
 void PoleParticleFilter::Initialize(const Rigid2d& pose, const Eigen::Matrix3d& covariance) {
   const Eigen::Matrix3d l = covariance.llt().matrixL();
-  particles_.assign(static_cast<size_t>(config_.particles), Particle{});
+  starting_ = config_.start_particles > config_.particles;
+  const int count = starting_ ? config_.start_particles : config_.particles;
+  particles_.assign(static_cast<size_t>(count), Particle{});
   for (Particle& p : particles_) {
     const Eigen::Vector3d d = l * Eigen::Vector3d(random_.Normal(), random_.Normal(), random_.Normal());
     p.pose = Rigid2d(pose.translation() + d.head<2>(), pose.rotation() + d(2));
-    p.log_weight = -std::log(static_cast<double>(config_.particles));
+    p.log_weight = -std::log(static_cast<double>(count));
     p.heading_at_correction = p.pose.rotation();
     p.overrides.reset();
   }
@@ -307,9 +315,13 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
       ++health_.recoveries;
     }
   }
-  if (!usable.empty() &&
-      health_.effective_particles < config_.resample_ess_fraction * static_cast<double>(particles_.size()))
-    Resample();
+  const bool started = starting_ && (health_.lost || travelled_m_ >= config_.start_max_m ||
+                                     std::sqrt(std::max(0.0, PoseCovariance()(2, 2))) < config_.start_heading_sigma_rad);
+  if (started ||
+      (!usable.empty() && health_.effective_particles < config_.resample_ess_fraction * static_cast<double>(particles_.size()))) {
+    if (started) starting_ = false;
+    Resample(starting_ ? particles_.size() : static_cast<size_t>(config_.particles));
+  }
   const Eigen::Matrix3d cov = PoseCovariance();
   health_.spread_m = std::sqrt(std::max(0.0, cov(0, 0) + cov(1, 1)));
   return health_;
@@ -412,23 +424,23 @@ void PoleParticleFilter::Redraw(const Rigid2d& pose, const std::vector<size_t>& 
   for (Particle& p : particles_) p.log_weight = -std::log(static_cast<double>(particles_.size()));
 }
 
-void PoleParticleFilter::Resample() {
-  // Systematic (low-variance) resampling: one uniform draw, N equally spaced pointers.
+void PoleParticleFilter::Resample(size_t count) {
+  // Systematic (low-variance) resampling: one uniform draw, `count` equally spaced pointers.
   const size_t n = particles_.size();
   const double h = config_.resample_kernel_h;
   const Rigid2d mean = h > 0.0 ? MeanPose() : Rigid2d();
   const Eigen::Matrix3d kernel_l = h > 0.0 ? (h * h * PoseCovariance() + 1e-12 * Eigen::Matrix3d::Identity()).llt().matrixL().toDenseMatrix()
                                            : Eigen::Matrix3d::Zero();
   std::vector<Particle> out;
-  out.reserve(n);
-  const double step = 1.0 / static_cast<double>(n);
+  out.reserve(count);
+  const double step = 1.0 / static_cast<double>(count);
   double u = random_.Uniform() * step, cumulative = std::exp(particles_[0].log_weight);
   size_t i = 0;
-  for (size_t k = 0; k < n; ++k) {
+  for (size_t k = 0; k < count; ++k) {
     const double target = u + static_cast<double>(k) * step;
     while (cumulative < target && i + 1 < n) cumulative += std::exp(particles_[++i].log_weight);
     out.push_back(particles_[i]);
-    out.back().log_weight = -std::log(static_cast<double>(n));
+    out.back().log_weight = -std::log(static_cast<double>(count));
   }
   if (h > 0.0) {
     const double a = std::sqrt(1.0 - h * h);

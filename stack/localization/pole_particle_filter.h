@@ -40,6 +40,17 @@ namespace sws::localization {
 
 struct PoleParticleFilterConfig {
   int particles = 60;  // paper
+  // The start: from Initialize the set holds start_particles (when more than `particles`; 0: off)
+  // until its heading spread is below start_heading_sigma_rad, it is lost, or start_max_m have
+  // been driven; the next resampling then draws `particles`. While a single mapped pole is in
+  // view the heading is not observable (a rotation about the pole explains its sightings), the
+  // weights along that rotation are noise, and each update moves the mean of a small set along
+  // it by about its spread over sqrt(effective particles): 60 particles from a start 50 mrad
+  // uncertain end tens of mrad off the heading the start gave, and a coast after it leaves the
+  // track. ChairFilterDefaults sets it.
+  int start_particles = 0;
+  double start_heading_sigma_rad = 0.01;
+  double start_max_m = 30.0;
   // The paper's a2, a tenth of its a1 and a3 (noise from translation) and 3 % of its a4: at the
   // chair's 50 Hz odometry the paper's a3 spreads the heading by 4.5 mrad per root second, so the
   // filter's heading follows the last few sightings and leaves a stretch without mapped poles
@@ -135,6 +146,9 @@ struct PoleParticleFilterConfig {
   template <class A>
   void Visit(A& a) {
     a("particles", particles, {1, 1'000'000});
+    a("start_particles", start_particles, {0, 1'000'000});
+    a("start_heading_sigma_rad", start_heading_sigma_rad, {0.0, 3.2});
+    a("start_max_m", start_max_m, {0.0, 1e6});
     a("motion", motion);
     a("range_sigma_m", range_sigma_m, {1e-4, 10.0});
     a("bearing_sigma_rad", bearing_sigma_rad, {1e-5, 1.0});
@@ -167,6 +181,10 @@ struct PoleParticleFilterConfig {
     a("align_max_shift_m", align_max_shift_m, {0.0, 1000.0});
   }
 };
+
+// The chair's (scenarios' LocalizeConfig): the defaults with a start set of 600 (tuning worlds
+// 1-10 at half the landmarks: docs/localization.md).
+PoleParticleFilterConfig ChairFilterDefaults();
 
 struct LocalizationHealth {
   int observations = 0;            // in this update
@@ -230,7 +248,8 @@ class PoleParticleFilter {
   // Associate for the observations proposal: the carried motion covariance widens each candidate's gate.
   int AssociateWithMotion(const Particle& particle, const Rigid2d& base_from_sensor, const PoleMeasurement& z,
                           const std::vector<int>& candidates, PoleLikelihood* like, PredictedPole* prediction) const;
-  void Resample();
+  // Systematic resampling to `count` particles.
+  void Resample(size_t count);
   // The most likely particle's map, for re-anchoring.
   ParticleMap MapOf(const Particle& p) const;
   std::vector<size_t> OrderByWeight() const;  // particle indices, least likely first
@@ -253,6 +272,7 @@ class PoleParticleFilter {
   bool slipping_ = false;  // the last prediction was during a wheel slip
   Rigid2d odometry_;     // the odometry (v, omega) integrated since Initialize, noise-free
   double travelled_m_ = 0.0;  // its distance
+  bool starting_ = false;     // the set still holds start_particles
   SightingWindow fixes_;      // the most likely particle's sightings while not lost, in odometry_'s frame
   // The observations proposal: the motion since the last correction (noise-free) and the
   // covariance of its noise, both in the frame of the pose at that correction.

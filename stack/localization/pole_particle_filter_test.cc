@@ -374,3 +374,66 @@ TEST(PoleParticleFilter, AStartAmongUnmappedPolesDoesNotLockOnePoleAlong) {
 
 }  // namespace
 }  // namespace sws::localization
+namespace sws::localization {
+namespace {
+
+// The chair's start (0.3 m, 0.05 rad about the true pose) beside a single mapped pole, seen for
+// the first 8 m, then 32 m without one. A rotation about the pole explains its sightings, so the
+// sightings leave the heading where the start put it; the lateral and heading errors at the end
+// of the coast say how far the set's mean wandered along that rotation.
+std::pair<double, double> StartBesideOnePole(const PoleParticleFilterConfig& config, uint64_t seed) {
+  MapLandmark pole;
+  pole.id = 0;
+  pole.mean = Eigen::Vector3d(6.0, 2.0, 0.1);
+  pole.covariance = Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.01 * 0.01).asDiagonal();
+  const LandmarkGrid map({pole});
+  RandomStream world(seed, "world");
+  PoleParticleFilter filter(map, config, RandomStream(seed, "filter"));
+  filter.Initialize(Rigid2d(), Eigen::Vector3d(0.3 * 0.3, 0.3 * 0.3, 0.05 * 0.05).asDiagonal());
+  Rigid2d pose;
+  const double dt = 0.1;
+  for (int k = 0; k < 400; ++k) {
+    pose = DriveArc(pose, 1.0, 0.0, dt);
+    filter.Predict(1.0 + world.Normal(0, 0.02), world.Normal(0, 0.002), dt);
+    std::vector<PoleMeasurement> seen;
+    const PredictedPole p = PredictPole(pose, pole.mean);
+    if (p.z(0) <= 8.0 && std::abs(p.z(1)) <= 2.36)
+      seen.push_back(p.z + PoleMeasurement(world.Normal(0, 0.03), world.Normal(0, 0.01), world.Normal(0, 0.01)));
+    filter.Update(seen, Rigid2d());
+  }
+  const Rigid2d e = filter.MeanPose();
+  return {std::abs(e.translation().y() - pose.translation().y()), std::abs(WrapAngle(e.rotation() - pose.rotation()))};
+}
+
+// Medians over 20 seeds of StartBesideOnePole's lateral and heading errors.
+std::pair<double, double> MedianStartErrors(const PoleParticleFilterConfig& config) {
+  std::vector<double> lateral, heading;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    const auto [l, h] = StartBesideOnePole(config, seed);
+    lateral.push_back(l);
+    heading.push_back(h);
+  }
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return 0.5 * (v[9] + v[10]);
+  };
+  return {median(lateral), median(heading)};
+}
+
+TEST(PoleParticleFilter, TheChairsStartSetHoldsTheHeadingBesideOnePole) {
+  // The chair's: a set of 600 until the heading is known (measured: medians 0.30 m, 7 mrad; with
+  // 2000, 0.11 m and 3 mrad).
+  const auto [lateral, heading] = MedianStartErrors(ChairFilterDefaults());
+  EXPECT_LT(lateral, 0.45);
+  EXPECT_LT(heading, 0.012);
+  // The paper's 60 from the start wander along the rotation (measured: medians 0.68 m, 21 mrad;
+  // 13 of 20 seeds over 0.5 m).
+  PoleParticleFilterConfig sixty = ChairFilterDefaults();
+  sixty.start_particles = 0;
+  const auto [lateral_60, heading_60] = MedianStartErrors(sixty);
+  EXPECT_GT(lateral_60, 0.5) << "the scene should be one where a small set drifts";
+  EXPECT_GT(heading_60, 0.015);
+}
+
+}  // namespace
+}  // namespace sws::localization
