@@ -42,6 +42,7 @@ RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, 
   sim::DrivePath path;
   if (o.route == "loop") {
     path = sim::LoopPath(world, o.laps, o.reverse);
+    path.overlap_m = o.overlap_m;
   } else {
     const size_t colon = o.route.find(':');
     if (colon == std::string::npos) throw InputError(fmt::format("--route: '{}' is neither 'loop' nor 'A:B'", o.route));
@@ -58,6 +59,7 @@ RecordResult RecordRun(const RecordOptions& o, const std::function<void(double, 
   meta.sensor_configs = SensorConfigs(robot);
   meta.extra = {{"route", o.route},
                 {"laps", std::to_string(o.laps)},
+                {"overlap_m", fmt::format("{}", o.overlap_m)},
                 {"reverse", o.reverse ? "true" : "false"},
                 {"world_seed", std::to_string(world.seed)},
                 {"world_spec", JsonArchive::ToJson(spec).dump()},

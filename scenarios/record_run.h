@@ -21,6 +21,7 @@ struct RecordOptions {
   std::string robot = "wheelchair";  // name or robot YAML path
   std::string route = "loop";        // "loop" or "A:B" (destination numbers or names)
   int laps = 1;
+  double overlap_m = 0.0;  // a loop: driven on past the start at the end of the last lap
   std::vector<std::string> sensors_off;  // lidars or ToF cameras of the robot not to simulate (by name)
   bool reverse = false;
   std::optional<uint64_t> world_seed;  // the world's layout (poles, buildings, walkers); default the spec's

@@ -141,6 +141,7 @@ PreparedWorld PrepareWorld(const LoadedScenario& scenario, uint64_t world_seed, 
     trike.world_spec = p.spec;
     trike.robot = "trike";
     trike.seed = s.map.trike_seed;
+    trike.overlap_m = s.map.trike_overlap_m;
     RecordKeepingUnfinished(trike, out, dir + "trike.swslog",
                             [&](double done, double total) { progress("record trike lap", units + done / std::max(total, 1e-9)); });
     progress("build map", ++units);

@@ -18,11 +18,17 @@ namespace sws::scenarios {
 struct ScenarioMapSpec {
   std::string source = "pipeline";  // pipeline: `sws map build` on a trike lap; ground_truth: the world's poles
   uint64_t trike_seed = 1;          // the trike lap's sensor noise and driver (pipeline)
+  // The trike drives on this far past the start at the end of its lap (m): the poles of the
+  // lap's first metres are seen again, and the map closes the loop there. Without it the
+  // lap's start is held by its anchors alone (tuning world 4: the first 300 m turned by
+  // 2.4 mrad after the clicks near the start, 0.55 m off at the start).
+  double trike_overlap_m = 15.0;
 
   template <class A>
   void Visit(A& a) {
     a("source", source, OneOf{{"pipeline", "ground_truth"}});
     a("trike_seed", trike_seed);
+    a("trike_overlap_m", trike_overlap_m, {0.0, 1000.0});
   }
 };
 

@@ -19,6 +19,9 @@ void AddSimCommand(CLI::App& app) {
   rec->add_option("--robot", o->robot, "trike, wheelchair, or a robot YAML")->required();
   rec->add_option("--route", o->route, "loop, or A:B between destination numbers or names")->capture_default_str();
   rec->add_option("--laps", o->laps, "Laps of the loop")->check(CLI::Range(1, 1000))->capture_default_str();
+  rec->add_option("--overlap", o->overlap_m, "A loop: metres driven on past the start at the end, so the map closes the loop")
+      ->check(CLI::Range(0.0, 10000.0))
+      ->capture_default_str();
   rec->add_flag("--reverse", o->reverse, "Drive the loop clockwise (or the route backwards)");
   rec->add_option("--without", o->sensors_off, "Lidars or ToF cameras not to simulate, by name (e.g. tof_left,tof_right)")
       ->delimiter(',');

@@ -179,7 +179,7 @@ RouteDriver::RouteDriver(DrivePath path, const RouteDriverConfig& config, Random
                 : spec.loop.path_width_m / 2;
   }
   length_ = path_.Length();
-  total_ = path_.closed ? length_ * path_.laps : length_;
+  total_ = path_.closed ? length_ * path_.laps + path_.overlap_m : length_;
 }
 
 double RouteDriver::Curvature(double s) const {

@@ -66,6 +66,9 @@ struct DrivePath {
   std::vector<Eigen::Vector2d> points;
   bool closed = false;
   int laps = 1;
+  // A closed path: how far past its start the last lap goes on (m), so that the poles seen at the
+  // start are seen again at the end and close the loop in the map.
+  double overlap_m = 0.0;
   double Length() const;  // one lap
   Eigen::Vector2d PointAt(double s) const;    // s wraps on closed paths, clamps on open ones
   Eigen::Vector2d TangentAt(double s) const;

@@ -69,6 +69,26 @@ TEST(RouteDriver, ReverseLoopAndDestinationRoutes) {
   EXPECT_LT(DriveToEnd(w, "wheelchair", route, 3).first, 0.9);
 }
 
+// The mapping trike's lap goes on past its start (DrivePath::overlap_m), so that it sees the
+// poles of its first metres again; it stops that far along the loop's second lap.
+TEST(RouteDriver, ALoopWithAnOverlapEndsThatFarPastItsStart) {
+  const worlds::World w = World("tiny");
+  DrivePath path = LoopPath(w, 1, false);
+  path.overlap_m = 15.0;
+  Simulation sim(w, robot::LoadRobotSpec(robot::RobotSpecPath("trike")), path.StartPose());
+  RouteDriver driver(path, RouteDriverConfig{}, RandomStream(4, "driver"));
+  const double dt = 0.02;
+  const int steps_per_control = static_cast<int>(std::lround(dt / sim.timestep().seconds()));
+  while (!driver.done() && sim.time().seconds() < 1000) {
+    sim.SetCommand(driver.Command(sim.MapFromBase(), sim.time(), dt));
+    for (int i = 0; i < steps_per_control; ++i) sim.Step();
+  }
+  ASSERT_TRUE(driver.done());
+  EXPECT_NEAR(driver.progress_m(), path.Length() + 15.0, 0.5);
+  // Where it stands: 15 m along the loop from the start (within the cross-track and the stop).
+  EXPECT_LT((sim.MapFromBase().translation().head<2>() - path.PointAt(15.0)).norm(), 1.5);
+}
+
 TEST(RouteDriver, SteersAroundAPoleStandingOnThePath) {
   // A lamp post right on the loop path, 12 m from the start.
   int post_id = 0;
