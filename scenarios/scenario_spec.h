@@ -18,11 +18,11 @@ namespace sws::scenarios {
 struct ScenarioMapSpec {
   std::string source = "pipeline";  // pipeline: `sws map build` on a trike lap; ground_truth: the world's poles
   uint64_t trike_seed = 1;          // the trike lap's sensor noise and driver (pipeline)
-  // The trike drives on this far past the start at the end of its lap (m): the poles of the
-  // lap's first metres are seen again, and the map closes the loop there. Without it the
-  // lap's start is held by its anchors alone (tuning world 4: the first 300 m turned by
-  // 2.4 mrad after the clicks near the start, 0.55 m off at the start).
-  double trike_overlap_m = 15.0;
+  // The trike drives on this far past the start at the end of its lap (m), so that the poles of
+  // the lap's first metres are seen again and the map can close the loop there (docs/map-files.md:
+  // it fixes tuning world 4, but the smoother's closure is not yet robust, and it broke
+  // validation world 1006; so 0 until it is).
+  double trike_overlap_m = 0.0;
 
   template <class A>
   void Visit(A& a) {
