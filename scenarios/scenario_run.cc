@@ -271,7 +271,9 @@ std::string MapTable(const std::vector<ScenarioWorldResult>& worlds) {
     if (w.map.contains("score_v2")) {
       const auto& v = w.map["score_v2"];
       const auto& q = w.map["quality"];
-      t += fmt::format(" {:.3f} | {:.3f} | {} | {:.3f} m | {:.3f} m | {} |\n", v["recall"].get<double>(), v["precision"].get<double>(),
+      // Recall with its counts: 188 of 190 (0.9895) misses a 0.99 target that "0.990" seems to meet.
+      t += fmt::format(" {:.3f} ({} of {}) | {:.3f} | {} | {:.3f} m | {:.3f} m | {} |\n", v["recall"].get<double>(),
+                       v["matched"].get<int>(), v["truth_count"].get<int>(), v["precision"].get<double>(),
                        v["false_positives"].get<int>(), v["mean_error_m"].get<double>(), v["max_error_m"].get<double>(),
                        !q.value("assessed", false) ? "not assessed" : q.value("trusted", false) ? "trusted" : "NOT TRUSTED");
     } else {
