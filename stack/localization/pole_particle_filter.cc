@@ -297,30 +297,28 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
 
   reanchoring_.Record(health_.associated, expected, !near_misses.empty(), health_.associated > 0 && !health_.lost, odometry_,
                       base_from_sensor, usable);
-  if (reanchoring_.Due(health_.lost, map_unseen, expected_sum, !near_misses.empty())) {
+  // Re-anchoring when the set has lost the map (Hypothesis), or while associating when another
+  // pose explains the recent scans better (Alternative).
+  const bool due = reanchoring_.Due(health_.lost, map_unseen, expected_sum, !near_misses.empty());
+  if (due || reanchoring_.AmbiguityDue(health_.lost, !near_misses.empty())) {
     // Among particles equally likely (every one unexplained), the last in weight order speaks.
     const std::vector<size_t> order = OrderByWeight();
     const Particle& likeliest = particles_[order.back()];
+    const auto test = due ? &Reanchoring::Hypothesis : &Reanchoring::Alternative;
     if (const std::optional<Rigid2d> pose =
-            reanchoring_.Hypothesis(near_misses, likeliest.pose, base_from_sensor, odometry_, MapOf(likeliest))) {
-      Redraw(*pose, order);
-      ++health_.recoveries;
-    }
-  } else if (reanchoring_.AmbiguityDue(health_.lost, !near_misses.empty())) {
-    const std::vector<size_t> order = OrderByWeight();
-    const Particle& likeliest = particles_[order.back()];
-    if (const std::optional<Rigid2d> pose =
-            reanchoring_.Alternative(near_misses, likeliest.pose, base_from_sensor, odometry_, MapOf(likeliest))) {
+            (reanchoring_.*test)(near_misses, likeliest.pose, base_from_sensor, odometry_, MapOf(likeliest))) {
       Redraw(*pose, order);
       ++health_.recoveries;
     }
   }
-  const bool started = starting_ && (health_.lost || travelled_m_ >= config_.start_max_m ||
-                                     std::sqrt(std::max(0.0, PoseCovariance()(2, 2))) < config_.start_heading_sigma_rad);
-  if (started ||
-      (!usable.empty() && health_.effective_particles < config_.resample_ess_fraction * static_cast<double>(particles_.size()))) {
-    if (started) starting_ = false;
-    Resample(starting_ ? particles_.size() : static_cast<size_t>(config_.particles));
+  // The start set gives way to `particles` at its first resampling after the heading is known.
+  if (starting_ && (health_.lost || travelled_m_ >= config_.start_max_m ||
+                    std::sqrt(std::max(0.0, PoseCovariance()(2, 2))) < config_.start_heading_sigma_rad)) {
+    starting_ = false;
+    Resample(static_cast<size_t>(config_.particles));
+  } else if (!usable.empty() &&
+             health_.effective_particles < config_.resample_ess_fraction * static_cast<double>(particles_.size())) {
+    Resample(particles_.size());
   }
   const Eigen::Matrix3d cov = PoseCovariance();
   health_.spread_m = std::sqrt(std::max(0.0, cov(0, 0) + cov(1, 1)));
