@@ -34,7 +34,8 @@ struct DriveResult {
   std::vector<Rigid2d> estimates;
 };
 
-// Drives 40 s along the sidewalk at 1 m/s with a gentle weave; odometry with 2 cm/s and 0.01 rad/s
+// Drives 40 s along the sidewalk at 1 m/s with a gentle weave (heading 0.2 sin(t / 4 s), within
+// 1.6 m of the centre line); odometry with 2 cm/s and 0.01 rad/s
 // noise; every 0.1 s the poles within 8 m and 135 deg of straight ahead, with 3 cm, 0.01 rad and
 // 1 cm noise, seen from the true pose in the true world. The filter starts `start_error` off.
 // At step jump_step the chair is moved by `jump` (in its own frame) without the odometry knowing:
@@ -55,7 +56,7 @@ DriveResult Drive(const std::vector<MapLandmark>& truth, const LandmarkGrid& map
   DriveResult run;
   const double dt = 0.1;
   for (int k = 0; k < 400; ++k) {
-    const double v = speed ? speed(k) : 1.0, w = 0.05 * std::sin(k * dt / 4.0), driven = slip ? slip(k) : 1.0;
+    const double v = speed ? speed(k) : 1.0, w = 0.05 * std::cos(k * dt / 4.0), driven = slip ? slip(k) : 1.0;
     pose = DriveArc(pose, v * driven, w, dt);
     if (k == jump_step) pose = pose * jump;
     filter.Predict(v + world.Normal(0, 0.02), w + world.Normal(0, turn_noise_radps), dt, driven < 1.0);
@@ -91,13 +92,22 @@ TEST(PoleParticleFilter, ConvergesFromAPerturbedStart) {
 TEST(PoleParticleFilter, TheLostFlagRisesOnAWrongMapAndStaysDownOnTheRightOne) {
   const std::vector<MapLandmark> truth = Sidewalk();
   // A map of another street: rows 5 m out, poles 9 m apart, 4 m along.
-  const LandmarkGrid wrong(Sidewalk(5.0, 9.0, 4.0));
-  const DriveResult bad = Drive(truth, wrong, Rigid2d(), 62);
-  int lost_after_5s = 0;
-  for (size_t k = 50; k < bad.lost.size(); ++k) lost_after_5s += bad.lost[k];
-  EXPECT_GT(lost_after_5s, 300) << "of 350 updates";
-  const DriveResult good = Drive(truth, LandmarkGrid(truth), Rigid2d(), 63);
-  for (size_t k = 0; k < good.lost.size(); ++k) ASSERT_FALSE(good.lost[k]) << "at " << k * 0.1 << " s";
+  const LandmarkGrid wrong(Sidewalk(5.0, 9.0, 4.0)), right(truth);
+  // Over 20 seeds, after 5 s: on the wrong map the flag is up more than half of the 350 updates
+  // on every seed, and more than 300 on at least 15 (16 measured; on the other four, 182-256,
+  // the set settles 2 m across, where one of the wrong rows lines up with a true one every
+  // 18 m and the map looks explained). Without the hysteresis 9 of 20 held 300 and 4 fell under 175.
+  // On the right map it never rises.
+  int mostly_lost = 0;
+  for (uint64_t seed = 62; seed < 82; ++seed) {
+    const DriveResult bad = Drive(truth, wrong, Rigid2d(), seed);
+    const int lost_after_5s = static_cast<int>(std::count(bad.lost.begin() + 50, bad.lost.end(), true));
+    EXPECT_GT(lost_after_5s, 175) << "seed " << seed << ": of 350 updates";
+    mostly_lost += lost_after_5s > 300;
+    const DriveResult good = Drive(truth, right, Rigid2d(), seed);
+    EXPECT_EQ(std::count(good.lost.begin(), good.lost.end(), true), 0) << "seed " << seed << ": on the right map";
+  }
+  EXPECT_GE(mostly_lost, 15) << "of 20 seeds lost for more than 300 of 350 updates";
 }
 
 TEST(PoleParticleFilter, ReanchorsAfterAnUnnoticedSlipOfOneAndAHalfMetres) {
