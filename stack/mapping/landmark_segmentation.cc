@@ -89,6 +89,14 @@ std::vector<perception::Cluster> Clusters(const perception::Points3& points, con
 
 }  // namespace
 
+perception::Cluster PostBelowTop(const perception::Points3& points, const perception::Cluster& cluster,
+                                 const perception::GroundPlane& plane, const LandmarkSegmentationConfig& config) {
+  perception::Cluster post;
+  for (int i : cluster)
+    if (plane.HeightOf(points[i]) <= config.post_top_m) post.push_back(i);
+  return post;
+}
+
 std::vector<perception::Cluster> PoleColumns(const perception::Points3& points, const perception::Cluster& cluster,
                                              const perception::GroundPlane& plane,
                                              const LandmarkSegmentationConfig& config, const Eigen::Vector2d& viewpoint_xy) {
@@ -280,7 +288,12 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::Recording& log, const 
     const Eigen::Vector2d viewpoint = (track.At(scans[scans.size() / 2].stamp).MapFromBase() * base_from_sensor.translation()).head<2>();
     for (WindowCluster& w : clusters) {
       std::sort(w.indices.begin(), w.indices.end());
-      if (evaluate(w, w.indices, false) == perception::GateVerdict::kPole || !config.recover_stems || !plane) continue;
+      const perception::GateVerdict verdict = evaluate(w, w.indices, false);
+      if (verdict == perception::GateVerdict::kPole || !plane) continue;
+      if (config.recover_posts && verdict == perception::GateVerdict::kNotRound &&
+          evaluate(w, PostBelowTop(above, w.indices, *plane, config), true) == perception::GateVerdict::kPole)
+        continue;
+      if (!config.recover_stems) continue;
       for (const perception::Cluster& column : PoleColumns(above, w.indices, *plane, config, viewpoint))
         evaluate(w, column, true);
     }

@@ -66,6 +66,12 @@ struct LandmarkSegmentationConfig {
   // A stem is as wide within stem_taper_band_m of its top as of its bottom, to within this ratio.
   double stem_min_taper = 0.7;
   double stem_taper_band_m = 0.15;
+  // A cluster that is not round because of something at its top (a sign's plate, whose bottom
+  // edge the side lidars reach on a downhill) is gated again on its points up to post_top_m over
+  // the ground: a pole's post is round there, and a person is taller still (the person gate's
+  // 1.4 m). Tuning worlds 2, 3 and 8 lost a street sign each to the plate.
+  bool recover_posts = true;
+  double post_top_m = 1.6;
   bool voxel_clustering = true;       // false: PCL's EuclideanClusterExtraction (same clusters)
 
   template <class A>
@@ -93,6 +99,8 @@ struct LandmarkSegmentationConfig {
     a("stem_column_margin_m", stem_column_margin_m, {0.0, 1.0});
     a("stem_min_taper", stem_min_taper, {0.0, 1.0});
     a("stem_taper_band_m", stem_taper_band_m, {0.01, 10.0});
+    a("recover_posts", recover_posts);
+    a("post_top_m", post_top_m, {0.1, 100.0});
     a("voxel_clustering", voxel_clustering);
   }
 };
@@ -148,6 +156,10 @@ struct SegmentationStats {
 std::vector<perception::Cluster> PoleColumns(const perception::Points3& points, const perception::Cluster& cluster,
                                              const perception::GroundPlane& plane,
                                              const LandmarkSegmentationConfig& config, const Eigen::Vector2d& viewpoint_xy);
+
+// The points of `cluster` at most post_top_m above the ground, ascending (recover_posts).
+perception::Cluster PostBelowTop(const perception::Points3& points, const perception::Cluster& cluster,
+                                 const perception::GroundPlane& plane, const LandmarkSegmentationConfig& config);
 
 // Candidates from one side lidar stream, in time order.
 std::vector<LandmarkCandidate> SegmentLandmarks(const io::Recording& log, const std::string& stream,

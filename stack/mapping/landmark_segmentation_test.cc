@@ -71,5 +71,38 @@ TEST(PoleColumns, FindNoPoleInAWallOrAPersonBesideABench) {
     EXPECT_NE(CheckPoleGates(DescribeCluster(person, column, {0, 0}), config.gates), GateVerdict::kPole);
 }
 
+// A street sign 2 m from the lidar whose plate's bottom edge the scan reaches: the plate, 0.3 m
+// along the line of sight at 1.76-1.9 m, makes the cluster fail the roundness gate (tuning world
+// 8's sign: 0.044 m wide, 0.28 m deep); its post below post_top_m is a pole, centred on the post.
+TEST(PostBelowTop, FindsTheSignPostUnderItsPlate) {
+  RandomStream random(33, "sign");
+  Points3 points;
+  AddHalfSeenCylinder(points, random, 0.0, 2.0, 0.025, 0.06, 1.9, 0.01);
+  for (double y = 1.85; y <= 2.15; y += 0.01)
+    for (double z = 1.76; z <= 1.9; z += 0.02) points.emplace_back(random.Normal(0, 0.005), y, z);
+  const perception::Cluster everything = All(points);
+  const perception::ClusterShape whole = DescribeCluster(points, everything, {0, 0});
+  ASSERT_EQ(CheckPoleGates(whole, {}), GateVerdict::kNotRound) << "lambda2 / lambda3 " << whole.eigenvalues(1) / whole.eigenvalues(2);
+
+  const LandmarkSegmentationConfig config;
+  const perception::GroundPlane ground;  // z = 0
+  const perception::Cluster post = PostBelowTop(points, everything, ground, config);
+  const perception::ClusterShape shape = DescribeCluster(points, post, {0, 0});
+  EXPECT_EQ(CheckPoleGates(shape, config.gates), GateVerdict::kPole);
+  EXPECT_NEAR(shape.centroid.x(), 0.0, 0.01);
+  EXPECT_NEAR(shape.signature_m, 0.03, 0.01);
+}
+
+// The lower part of a facade is as flat as all of it: no post there.
+TEST(PostBelowTop, FindsNoPostInAWall) {
+  RandomStream random(34, "wall");
+  Points3 wall;
+  for (double x = -0.6; x <= 0.6; x += 0.015)
+    for (double z = 0.06; z <= 1.9; z += 0.03) wall.emplace_back(x, 4.0 + random.Normal(0, 0.01), z);
+  const LandmarkSegmentationConfig config;
+  const perception::Cluster post = PostBelowTop(wall, All(wall), perception::GroundPlane(), config);
+  EXPECT_NE(CheckPoleGates(DescribeCluster(wall, post, {0, 0}), config.gates), GateVerdict::kPole);
+}
+
 }  // namespace
 }  // namespace sws::mapping
