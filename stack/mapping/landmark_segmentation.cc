@@ -89,6 +89,13 @@ std::vector<perception::Cluster> Clusters(const perception::Points3& points, con
 
 }  // namespace
 
+bool AddsCoverage(const Eigen::Vector3d& sensor, const Eigen::Vector3d& last_kept, double heading_rad,
+                  const LandmarkSegmentationConfig& config) {
+  const Eigen::Vector3d moved = sensor - last_kept;
+  if (moved.norm() < config.min_scan_spacing_m) return false;
+  return !config.skip_scans_behind || Eigen::Vector2d(std::cos(heading_rad), std::sin(heading_rad)).dot(moved.head<2>()) > 0.0;
+}
+
 perception::Cluster PostBelowTop(const perception::Points3& points, const perception::Cluster& cluster,
                                  const perception::GroundPlane& plane, const LandmarkSegmentationConfig& config) {
   perception::Cluster post;
@@ -310,10 +317,9 @@ std::vector<LandmarkCandidate> SegmentLandmarks(const io::Recording& log, const 
     if (!scan) continue;
     ++stats.scans;
     if (!track.Covers(scan->stamp)) continue;  // before the first GPS fix or after the last tick
-    // A scan from where the last one was taken adds weight, not coverage: keep windows n scans of
-    // ground long however slowly the trike goes, so that a pole fits inside one of them.
-    const Eigen::Vector3d sensor = track.At(scan->stamp).MapFromBase() * base_from_sensor.translation();
-    if (last_sensor && (sensor - *last_sensor).norm() < config.min_scan_spacing_m) {
+    const PoseSample at = track.At(scan->stamp);
+    const Eigen::Vector3d sensor = at.MapFromBase() * base_from_sensor.translation();
+    if (last_sensor && !AddsCoverage(sensor, *last_sensor, at.state(3), config)) {
       ++stats.slow_scans;
       continue;
     }

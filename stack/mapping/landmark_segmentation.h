@@ -26,6 +26,7 @@ struct LandmarkSegmentationConfig {
   int window_scans = 150;             // n: 2 s at 75 Hz, 1.5-3 m of sidewalk
   // A scan taken less than this from the last one kept (slow or stopped) is skipped.
   double min_scan_spacing_m = 0.01;
+  bool skip_scans_behind = true;  // ... and one from behind it along the trike's heading (AddsCoverage)
   double max_horizontal_range_m = 5.0;  // the sidewalk beside the trike, not across the street
   // The ground plane is fitted to points within this horizontal distance of the lidar: the
   // surface the trike rides on, not the street beyond the curb (which would leave the sidewalk
@@ -78,6 +79,7 @@ struct LandmarkSegmentationConfig {
   void Visit(A& a) {
     a("window_scans", window_scans, {4, 100000});
     a("min_scan_spacing_m", min_scan_spacing_m, {0.0, 1.0});
+    a("skip_scans_behind", skip_scans_behind);
     a("max_horizontal_range_m", max_horizontal_range_m, {0.5, 100.0});
     a("ground_fit_range_m", ground_fit_range_m, {0.1, 100.0});
     a("ground", ground);
@@ -156,6 +158,16 @@ struct SegmentationStats {
 std::vector<perception::Cluster> PoleColumns(const perception::Points3& points, const perception::Cluster& cluster,
                                              const perception::GroundPlane& plane,
                                              const LandmarkSegmentationConfig& config, const Eigen::Vector2d& viewpoint_xy);
+
+// Whether a scan taken from `sensor` (map frame, the trike heading heading_rad) adds ground to a
+// window after the last one kept, from last_kept: one from where the last was taken adds
+// weight, not coverage (at least min_scan_spacing_m, so that a window is n scans of ground long
+// however slowly the trike goes and a pole fits inside one), and so does one from behind it
+// (skip_scans_behind: backing up, rolling back while stopped, driving again over ground already
+// scanned), which would stretch a pole beside it over more than half a window's scans, and no
+// window would hold it whole. Tuning worlds 4, 7, 9 and 10 lost a pole each that way.
+bool AddsCoverage(const Eigen::Vector3d& sensor, const Eigen::Vector3d& last_kept, double heading_rad,
+                  const LandmarkSegmentationConfig& config);
 
 // The points of `cluster` at most post_top_m above the ground, ascending (recover_posts).
 perception::Cluster PostBelowTop(const perception::Points3& points, const perception::Cluster& cluster,

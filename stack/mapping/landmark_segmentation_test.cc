@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "stack/common/random.h"
 #include "stack/perception/synthetic_clouds.h"
 
@@ -102,6 +104,21 @@ TEST(PostBelowTop, FindsNoPostInAWall) {
   const LandmarkSegmentationConfig config;
   const perception::Cluster post = PostBelowTop(wall, All(wall), perception::GroundPlane(), config);
   EXPECT_NE(CheckPoleGates(DescribeCluster(wall, post, {0, 0}), config.gates), GateVerdict::kPole);
+}
+
+// The trike heads along +x: scans 2 cm on are kept, from 5 mm on or from behind (backing up, or
+// forward again over ground already scanned) they are not.
+TEST(AddsCoverage, KeepsScansAheadOfTheLastKeptOnly) {
+  const LandmarkSegmentationConfig config;
+  const Eigen::Vector3d last(10.0, 5.0, 0.8);
+  EXPECT_TRUE(AddsCoverage(last + Eigen::Vector3d(0.02, 0.0, 0.0), last, 0.0, config));
+  EXPECT_TRUE(AddsCoverage(last + Eigen::Vector3d(0.015, 0.015, 0.0), last, 0.0, config)) << "on a curve";
+  EXPECT_FALSE(AddsCoverage(last + Eigen::Vector3d(0.005, 0.0, 0.0), last, 0.0, config)) << "standing";
+  EXPECT_FALSE(AddsCoverage(last + Eigen::Vector3d(-0.05, 0.0, 0.0), last, 0.0, config)) << "backing up";
+  EXPECT_TRUE(AddsCoverage(last + Eigen::Vector3d(-0.05, 0.0, 0.0), last, M_PI, config)) << "heading -x, that move is ahead";
+  LandmarkSegmentationConfig any_direction;
+  any_direction.skip_scans_behind = false;
+  EXPECT_TRUE(AddsCoverage(last + Eigen::Vector3d(-0.05, 0.0, 0.0), last, 0.0, any_direction));
 }
 
 }  // namespace
