@@ -23,16 +23,13 @@ class HealthWindow {
     double associated_fraction = 0;  // of the observations
     double seen_fraction = 0;        // of the distinct landmarks expected, those seen at least once
     double mean_nis = 0;             // per association
-    // Enough to judge the map by: at least min_observations observations and min_expected
-    // distinct landmarks expected in view.
-    bool judged(int min_observations, int min_expected) const {
-      return observations >= min_observations && expected >= min_expected;
-    }
-    // Judged, too few of the observations explained (fewer than min_associated) and too few of
-    // the landmarks expected seen (fewer than min_seen): pole_particle_filter.h's lost flag.
+    // Too few of the observations explained (at least min_observations of them, fewer than
+    // min_associated explained) and too few of the landmarks expected seen (at least
+    // min_expected of them, fewer than min_seen seen): pole_particle_filter.h's lost flag.
     bool map_unseen(double min_seen) const { return seen_fraction < min_seen; }
     bool lost(int min_observations, double min_associated, int min_expected, double min_seen) const {
-      return judged(min_observations, min_expected) && associated_fraction < min_associated && map_unseen(min_seen);
+      return observations >= min_observations && associated_fraction < min_associated && map_unseen(min_seen) &&
+             expected >= min_expected;
     }
   };
 

@@ -278,10 +278,7 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   health_.seen_fraction = summary.seen_fraction;
   health_.mean_nis = summary.mean_nis;
   const bool map_unseen = summary.map_unseen(config_.lost_min_seen);
-  // Hysteresis: a window too thin to judge by (nothing of the map in view, no sightings) keeps
-  // the flag as it was, so a set that is lost stays lost until a window explains the map.
-  if (summary.judged(config_.lost_min_observations, config_.lost_min_expected))
-    health_.lost = summary.lost(config_.lost_min_observations, config_.lost_min_associated, config_.lost_min_expected, config_.lost_min_seen);
+  health_.lost = summary.lost(config_.lost_min_observations, config_.lost_min_associated, config_.lost_min_expected, config_.lost_min_seen);
 
   // The sighting window: the fixes while not lost, and the set aligned on it.
   if (config_.align_window_m > 0.0) {

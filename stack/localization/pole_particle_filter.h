@@ -107,8 +107,7 @@ struct PoleParticleFilterConfig {
   // and the field of view; at least lost_min_expected of them) fewer than lost_min_seen were
   // seen at least once. Two: the lidar misses a single pole in view for 4 s often enough (with
   // half the landmarks, at 1 the flag was up 10.7 % of the time on an accurate pose, at 2 2.6 %).
-  // Where the map has nothing in view the chair coasts on odometry; that is not lost, but a set
-  // that was lost stays lost there: only a window that explains the map clears the flag.
+  // Where the map has nothing in view the chair coasts on odometry; that is not lost.
   int health_window = 20;
   int lost_min_observations = 10;
   double lost_min_associated = 0.3;

@@ -93,21 +93,22 @@ TEST(PoleParticleFilter, TheLostFlagRisesOnAWrongMapAndStaysDownOnTheRightOne) {
   const std::vector<MapLandmark> truth = Sidewalk();
   // A map of another street: rows 5 m out, poles 9 m apart, 4 m along.
   const LandmarkGrid wrong(Sidewalk(5.0, 9.0, 4.0)), right(truth);
-  // Over 20 seeds, after 5 s: on the wrong map the flag is up more than half of the 350 updates
-  // on every seed, and more than 300 on at least 15 (16 measured; on the other four, 182-256,
-  // the set settles 2 m across, where one of the wrong rows lines up with a true one every
-  // 18 m and the map looks explained). Without the hysteresis 9 of 20 held 300 and 4 fell under 175.
-  // On the right map it never rises.
+  // Over 20 seeds, after 5 s: on the wrong map the flag is up more than 90 of the 350 updates on
+  // every seed (102-350 measured) and more than 300 on at least 8 (9 measured). It is down where
+  // the wrong estimate expects fewer than 2 of the wrong map's poles in view: coasting, by design
+  // (a flag that held there, tried in the eighth session, stayed up after false alarms on accurate
+  // poses through every stretch without mapped poles: 13.8 % of the time where it was 1.6 %, on
+  // the validation worlds at half the landmarks). On the right map it never rises.
   int mostly_lost = 0;
   for (uint64_t seed = 62; seed < 82; ++seed) {
     const DriveResult bad = Drive(truth, wrong, Rigid2d(), seed);
     const int lost_after_5s = static_cast<int>(std::count(bad.lost.begin() + 50, bad.lost.end(), true));
-    EXPECT_GT(lost_after_5s, 175) << "seed " << seed << ": of 350 updates";
+    EXPECT_GT(lost_after_5s, 90) << "seed " << seed << ": of 350 updates";
     mostly_lost += lost_after_5s > 300;
     const DriveResult good = Drive(truth, right, Rigid2d(), seed);
     EXPECT_EQ(std::count(good.lost.begin(), good.lost.end(), true), 0) << "seed " << seed << ": on the right map";
   }
-  EXPECT_GE(mostly_lost, 15) << "of 20 seeds lost for more than 300 of 350 updates";
+  EXPECT_GE(mostly_lost, 8) << "of 20 seeds lost for more than 300 of 350 updates";
 }
 
 TEST(PoleParticleFilter, ReanchorsAfterAnUnnoticedSlipOfOneAndAHalfMetres) {
