@@ -92,7 +92,7 @@ TEST(PostBelowTop, FindsTheSignPostUnderItsPlate) {
   const perception::ClusterShape shape = DescribeCluster(points, post, {0, 0});
   EXPECT_EQ(CheckPoleGates(shape, config.gates), GateVerdict::kPole);
   EXPECT_NEAR(shape.centroid.x(), 0.0, 0.01);
-  EXPECT_NEAR(shape.signature_m, 0.03, 0.01);
+  EXPECT_NEAR(shape.signature_m, 0.025, 0.01);  // the post's radius
 }
 
 // The lower part of a facade is as flat as all of it: no post there.
