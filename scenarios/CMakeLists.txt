@@ -5,7 +5,7 @@ sws_library(scenarios_record
 
 # Localization runs on chair logs (sws localize).
 sws_library(scenarios_localize
-  SOURCES localize_run.cc localization_score.cc sensor_faults.cc range_bearing_calibration.cc map_ground_truth.cc
+  SOURCES localize_run.cc landmark_subset.cc localization_score.cc sensor_faults.cc range_bearing_calibration.cc map_ground_truth.cc
   DEPS stack_localization stack_perception stack_perception_2d stack_mapping stack_log worlds fmt::fmt nlohmann_json::nlohmann_json)
 
 # Scenario files and their runs (sws run).
@@ -14,5 +14,5 @@ sws_library(scenarios_run
   DEPS scenarios_localize scenarios_record stack_mapping worlds fmt::fmt nlohmann_json::nlohmann_json)
 
 sws_test(scenarios_test
-  SOURCES map_from_memory_test.cc record_run_test.cc scenario_spec_test.cc sensor_faults_test.cc range_bearing_calibration_test.cc
+  SOURCES landmark_subset_test.cc map_from_memory_test.cc record_run_test.cc scenario_spec_test.cc sensor_faults_test.cc range_bearing_calibration_test.cc
   DEPS scenarios_run scenarios_localize sim_range_bearing stack_import)

@@ -8,6 +8,7 @@
 #include <deque>
 #include <optional>
 
+#include "scenarios/landmark_subset.h"
 #include "scenarios/localization_score.h"
 #include "stack/common/angle.h"
 #include "stack/common/config.h"
@@ -271,6 +272,12 @@ std::string HealthCsv(const std::vector<LocalizedPose>& trajectory) {
   return out;
 }
 
+std::string LandmarksCsv(const std::vector<localization::MapLandmark>& landmarks) {
+  std::string out = "id,x_m,y_m\n";
+  for (const localization::MapLandmark& l : landmarks) out += fmt::format("{},{:.3f},{:.3f}\n", l.id, l.mean.x(), l.mean.y());
+  return out;
+}
+
 LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(double, double)>& progress) {
   if (!(o.landmark_fraction >= 0.0 && o.landmark_fraction <= 1.0))
     throw InputError(fmt::format("--landmark-fraction: {} is not within [0, 1]", o.landmark_fraction));
@@ -320,11 +327,15 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
     m.covariance(2, 2) = l.signature_sigma_m * l.signature_sigma_m;
     landmarks.push_back(m);
   }
-  RandomStream thinning(o.seed, "landmark_fraction");
-  for (size_t i = landmarks.size(); i > 1; --i)
-    std::swap(landmarks[i - 1], landmarks[static_cast<size_t>(thinning.UniformInt(0, static_cast<int>(i) - 1))]);
+  // The world's poles: they name the landmarks of the dropout subset, and score the run.
+  std::vector<Eigen::Vector2d> true_poles = TruePoles(log);
   const std::vector<localization::MapLandmark> reference = landmarks;  // every landmark, for the 1D error
-  landmarks.resize(static_cast<size_t>(std::lround(o.landmark_fraction * static_cast<double>(landmarks.size()))));
+  {
+    std::vector<Eigen::Vector2d> positions;
+    for (const localization::MapLandmark& l : reference) positions.push_back(l.mean.head<2>());
+    landmarks.clear();
+    for (size_t i : LandmarkSubset(positions, true_poles, o.landmark_fraction, o.seed)) landmarks.push_back(reference[i]);
+  }
   const localization::LandmarkGrid grid(landmarks);
 
   // Ground truth: the start, and the score.
@@ -339,7 +350,7 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
                                                .asDiagonal();
   LocalizeResult r;
   r.map_landmarks = static_cast<int>(map.landmarks.size());
-  r.used_landmarks = static_cast<int>(landmarks.size());
+  r.used_landmarks = landmarks;
   std::vector<double> update_ms;
 
   if (range_bearing) {
@@ -395,7 +406,7 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
     // Nothing to score against: the run and its costs only.
     r.metrics = {{"update_ms_mean", update_ms_mean}, {"update_ms_p99", Quantile(update_ms, 0.99)},
                  {"updates", update_ms.size()},      {"map_landmarks", r.map_landmarks},
-                 {"used_landmarks", r.used_landmarks}, {"landmark_fraction", o.landmark_fraction},
+                 {"used_landmarks", r.used_landmarks.size()}, {"landmark_fraction", o.landmark_fraction},
                  {"particles", Particles(r, o.config)}, {"seed", o.seed}, {"ground_truth", false}};
     AddSeeds(log, log_world, &r.metrics);
     AddRangeBearing(r, o.config, &r.metrics);
@@ -404,7 +415,6 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
 
   // Scores (docs/localization.md), against the true pose at each update and the true poles (the
   // world's; the map's own landmarks when the log has no world).
-  std::vector<Eigen::Vector2d> true_poles = TruePoles(log);
   if (true_poles.empty())
     for (const localization::MapLandmark& l : reference) true_poles.push_back(l.mean.head<2>());
   const TrajectoryScore score = ScoreTrajectory(r.trajectory, truth, true_poles, reference, o.config);
@@ -435,7 +445,7 @@ LocalizeResult LocalizeRun(const LocalizeOptions& o, const std::function<void(do
                {"duration_s", (r.trajectory.back().stamp - r.trajectory.front().stamp).seconds()},
                {"sweeps", r.sweeps},
                {"map_landmarks", r.map_landmarks},
-               {"used_landmarks", r.used_landmarks},
+               {"used_landmarks", r.used_landmarks.size()},
                {"landmark_fraction", o.landmark_fraction},
                {"particles", Particles(r, o.config)},
                {"seed", o.seed}};

@@ -88,7 +88,8 @@ struct LocalizeResult {
   std::vector<Rigid2d> true_pose;          // the ground truth at each update (none without one)
   nlohmann::ordered_json metrics;          // the metrics.json keys (docs/localization.md)
   std::vector<double> one_d_errors_m;      // at each reference landmark, in the order passed
-  int map_landmarks = 0, used_landmarks = 0, sweeps = 0;
+  int map_landmarks = 0, sweeps = 0;
+  std::vector<localization::MapLandmark> used_landmarks;  // the map's landmarks the filter was given
   // A range-bearing log's: the sensor and odometry description used, and the association.
   nlohmann::ordered_json robot;
   std::string association;
@@ -106,6 +107,8 @@ localization::RangeBearingRobot LogRobot(const io::LogReader& log);
 
 // The trajectory in the TUM format (timestamp x y z qx qy qz qw), readable by evo.
 std::string TrajectoryTum(const std::vector<LocalizedPose>& trajectory);
+// The landmarks a run was given (its dropout subset): id, x and y in the map frame (m).
+std::string LandmarksCsv(const std::vector<localization::MapLandmark>& landmarks);
 // One row per update: the pose, its spread and the localization health (docs/localization.md).
 std::string HealthCsv(const std::vector<LocalizedPose>& trajectory);
 

@@ -357,7 +357,7 @@ void LocalizeDrives(const LoadedScenario& scenario, const std::vector<PreparedWo
           inputs.push_back({&p, file});
         }
   const size_t count = inputs.size();
-  std::vector<std::string> tums(count), healths(count), errors(count);
+  std::vector<std::string> tums(count), healths(count), errors(count), used(count);
   std::atomic<size_t> done{0};
   RunInParallel(count, jobs, [&](size_t k) {
     ScenarioRun& run = result.runs[k];
@@ -376,6 +376,7 @@ void LocalizeDrives(const LoadedScenario& scenario, const std::vector<PreparedWo
     tums[k] = TrajectoryTum(r.trajectory);
     healths[k] = HealthCsv(r.trajectory);
     errors[k] = ErrorsCsv(r.trajectory, r.true_pose);
+    used[k] = LandmarksCsv(r.used_landmarks);
     report("localize", static_cast<double>(++done), static_cast<double>(count));
   });
   for (size_t k = 0; k < count; ++k) {
@@ -385,6 +386,7 @@ void LocalizeDrives(const LoadedScenario& scenario, const std::vector<PreparedWo
     out.Add(dir + "trajectory.tum", tums[k]);
     out.Add(dir + "health.csv", healths[k]);
     out.Add(dir + "errors.csv", errors[k]);
+    out.Add(dir + "landmarks_used.csv", used[k]);
   }
 }
 

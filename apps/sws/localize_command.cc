@@ -40,12 +40,13 @@ void Run(LocalizeCommandOptions& o) {
   metrics["config"] = JsonArchive::ToJson(o.run.config);
   out.Add("trajectory.tum", scenarios::TrajectoryTum(r.trajectory));
   out.Add("health.csv", scenarios::HealthCsv(r.trajectory));
+  out.Add("landmarks_used.csv", scenarios::LandmarksCsv(r.used_landmarks));
   if (!r.true_pose.empty()) out.Add("errors.csv", scenarios::ErrorsCsv(r.trajectory, r.true_pose));
   out.Add("metrics.json", metrics.dump(2) + "\n");
   out.Commit();
   const auto& m = r.metrics;
-  std::printf("localize %s on %s (%d of %d landmarks) -> %s/\n", o.run.log_file.c_str(),
-              o.run.map_dir.empty() ? "its landmarks" : o.run.map_dir.c_str(), r.used_landmarks, r.map_landmarks, o.out_dir.c_str());
+  std::printf("localize %s on %s (%zu of %d landmarks) -> %s/\n", o.run.log_file.c_str(),
+              o.run.map_dir.empty() ? "its landmarks" : o.run.map_dir.c_str(), r.used_landmarks.size(), r.map_landmarks, o.out_dir.c_str());
   if (!r.association.empty())
     std::printf("  %s, association by %s, sensor and odometry: %s\n", o.run.config.estimator == "ekf" ? "EKF (known ids)" : "particle filter",
                 r.association.c_str(), r.robot.value("source", "?").c_str());
@@ -85,7 +86,7 @@ void AddLocalizeCommand(CLI::App& app) {
       ->check(CLI::IsMember({"particle_filter", "ekf"}));
   c->add_option("--association", o->association, "Range-bearing log: auto (ids when the log has them), ids or geometry")
       ->check(CLI::IsMember({"auto", "ids", "geometry"}));
-  c->add_option("--out", o->out_dir, "Output folder: trajectory.tum, health.csv, metrics.json, and errors.csv against the ground truth when the log has one (written only when complete)")->required();
+  c->add_option("--out", o->out_dir, "Output folder: trajectory.tum, health.csv, landmarks_used.csv (the dropout subset), metrics.json, and errors.csv against the ground truth when the log has one (written only when complete)")->required();
   c->callback([o] { Run(*o); });
 }
 
