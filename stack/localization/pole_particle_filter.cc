@@ -13,6 +13,7 @@ namespace sws::localization {
 PoleParticleFilterConfig ChairFilterDefaults() {
   PoleParticleFilterConfig c;
   c.start_particles = 600;
+  c.likelihood_exponent = 0.2;
   return c;
 }
 
@@ -181,6 +182,7 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
   std::vector<std::vector<int>> associations(particles_.size(), std::vector<int>(usable.size(), -1));
   for (size_t k = 0; k < particles_.size() && !usable.empty(); ++k) {
     Particle& p = particles_[k];
+    const double prior_log_weight = p.log_weight;
     const Rigid2d sensor = p.pose * base_from_sensor;
     nearby_.clear();
     map_.Query(sensor.translation(), config_.max_range_m + 1.0, &nearby_);
@@ -229,6 +231,7 @@ const LocalizationHealth& PoleParticleFilter::Update(const std::vector<PoleMeasu
       (*owned)[best] = updated;
     }
     if (observations_proposal_) p.log_weight += DrawFromObservations(p, base_from_sensor, drawn_z, drawn_landmarks);
+    p.log_weight = prior_log_weight + config_.likelihood_exponent * (p.log_weight - prior_log_weight);
   }
   if (observations_proposal_ && !usable.empty()) {  // a correction: the carried noise is in the poses now
     since_correction_ = Rigid2d();

@@ -75,6 +75,17 @@ struct PoleParticleFilterConfig {
   // then pulls the landmarks into its own frame and the map stops correcting it (synthetic
   // sidewalk test: 10-20 cm error with updates, 0.3-3 cm without, from the same start).
   bool update_landmarks = false;
+  // Each update's log-likelihood (Eq. 20 over its observations) is multiplied by this before it
+  // enters the weights; 1 counts every update in full. Successive sweeps see the same poles, with
+  // the same segmentation and map errors, from a pose a fifth of a metre on: counted as
+  // independent, they make the set commit within a sweep or two to the first explanation of a
+  // pole, and where an unmapped pole hides a mapped one 0.6 m behind it that explanation is one
+  // pole along, and no particle is left where the truth is when the sightings that tell the two
+  // apart arrive. 0.2 counts about the sweeps of a metre's travel as one look (tuning worlds 1-10
+  // at half the landmarks, new subsets: 24 of 30 runs without a failure at 1, 27 at 0.2 and 0.3,
+  // the other 3 on world 4's map, which is 0.5 m off along its south street; 1D medians 0.008,
+  // 0.010, 0.009 m). ChairFilterDefaults sets it.
+  double likelihood_exponent = 1.0;
 
   // Where the particles' poses are drawn from. "motion": the motion model alone at each
   // prediction (FastSLAM 1.0's proposal; the paper's, with its exaggerated a1..a4). "observations":
@@ -156,6 +167,7 @@ struct PoleParticleFilterConfig {
     a("max_range_m", max_range_m, {0.1, 1000.0});
     a("association_gate_chi2", association_gate_chi2, {0.01, 1000.0});
     a("update_landmarks", update_landmarks);
+    a("likelihood_exponent", likelihood_exponent, {0.001, 1.0});
 
     a("proposal", proposal, OneOf{{"motion", "observations"}});
     a("mean_preserving_noise", mean_preserving_noise);
@@ -182,8 +194,8 @@ struct PoleParticleFilterConfig {
   }
 };
 
-// The chair's (scenarios' LocalizeConfig): the defaults with a start set of 600 (tuning worlds
-// 1-10 at half the landmarks: docs/localization.md).
+// The chair's (scenarios' LocalizeConfig): the defaults with a start set of 600 and a
+// likelihood exponent of 0.2 (tuning worlds 1-10 at half the landmarks: docs/localization.md).
 PoleParticleFilterConfig ChairFilterDefaults();
 
 struct LocalizationHealth {

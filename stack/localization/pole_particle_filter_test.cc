@@ -448,3 +448,65 @@ TEST(PoleParticleFilter, TheChairsStartSetHoldsTheHeadingBesideOnePole) {
 
 }  // namespace
 }  // namespace sws::localization
+
+namespace sws::localization {
+namespace {
+
+// The chair's start (0.3 m, 0.05 rad about the true pose) on a curb where an unmapped pole
+// stands 0.6 m before a mapped one and hides it for the first metre it is in view (from 8 m;
+// the chair drives 3 m before that); a second mapped pole 12 m on tells the two explanations
+// apart (tuning world 3 at half the landmarks). Returns how many of 20 seeds had the error above
+// 0.5 m for 3 s. Measured: every landmark's log-likelihood counted in full, 20; at exponent 0.5,
+// 12; 0.3 and 0.2, none (hidden for 1.5 m: 13 and 1).
+int FailuresBehindAnUnmappedPole(const PoleParticleFilterConfig& config) {
+  const double offset = 3.0;  // m driven before the first pole is within 8 m
+  const auto pole = [](int id, double x, double y, double radius) {
+    MapLandmark l;
+    l.id = id;
+    l.mean = Eigen::Vector3d(x, y, radius);
+    l.covariance = Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.03 * 0.03).asDiagonal();
+    return l;
+  };
+  const MapLandmark unmapped = pole(0, offset + 7.4, -2.5, 0.09);
+  std::vector<MapLandmark> mapped = {pole(1, offset + 8.0, -2.5, 0.14), pole(2, offset + 20.0, -2.5, 0.2)};
+  for (int k = 0; k < 6; ++k) mapped.push_back(pole(3 + k, 30.0 + 6.0 * k, k % 2 ? 2.5 : -2.5, 0.1));
+  std::vector<MapLandmark> truth = mapped;
+  truth.push_back(unmapped);
+  const LandmarkGrid map(mapped);
+  int failed = 0;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    RandomStream world(seed, "world");
+    PoleParticleFilter filter(map, config, RandomStream(seed, "filter"));
+    filter.Initialize(Rigid2d(), Eigen::Vector3d(0.3 * 0.3, 0.3 * 0.3, 0.05 * 0.05).asDiagonal());
+    Rigid2d pose;
+    const double dt = 0.2;  // the nodding lidar's sweeps
+    int streak = 0, longest = 0;
+    for (int k = 0; k < 300; ++k) {
+      pose = DriveArc(pose, 1.0, 0.0, dt);
+      filter.Predict(1.0 + world.Normal(0, 0.02), world.Normal(0, 0.002), dt);
+      std::vector<PoleMeasurement> seen;
+      for (const MapLandmark& l : truth) {
+        const PredictedPole p = PredictPole(pose, l.mean);
+        if (p.z(0) > 8.0 || std::abs(p.z(1)) > 2.36) continue;
+        if (l.id == 1 && pose.translation().x() < offset + 1.0) continue;  // behind the unmapped one
+        seen.push_back(p.z + PoleMeasurement(world.Normal(0, 0.03), world.Normal(0, 0.01), world.Normal(0, 0.02)));
+      }
+      filter.Update(seen, Rigid2d());
+      const double error = (filter.MeanPose().translation() - pose.translation()).norm();
+      longest = std::max(longest, streak = error > 0.5 ? streak + 1 : 0);
+    }
+    failed += longest >= 15;
+  }
+  return failed;
+}
+
+TEST(PoleParticleFilter, TheChairsStartHoldsBothExplanationsOfAPoleHiddenBehindAnUnmappedOne) {
+  EXPECT_EQ(FailuresBehindAnUnmappedPole(ChairFilterDefaults()), 0);
+  // Each sweep's sightings counted in full: the set commits to the first explanation.
+  PoleParticleFilterConfig untempered = ChairFilterDefaults();
+  untempered.likelihood_exponent = 1.0;
+  EXPECT_GE(FailuresBehindAnUnmappedPole(untempered), 15) << "the scene should be one that locks the chair one pole along";
+}
+
+}  // namespace
+}  // namespace sws::localization
