@@ -151,10 +151,13 @@ PreparedWorld PrepareWorld(const LoadedScenario& scenario, uint64_t world_seed, 
     const mapping::MapBuildResult built = mapping::BuildMap(log, mapping::MapBuildConfig{}, mapping::LoadAnchors(anchors_file, frame).anchors,
                                                             [&](const std::string&, double f) { progress("build map", units + f); });
     progress("build map", ++units);
-    p.map = built.v2;
     const mapping::MapIdentity identity{p.spec.name, world_seed};
     out.Add(dir + "map/landmarks_v1.geojson", mapping::LandmarkMapGeoJson(frame, built.v1, "landmark_map_v1", identity).dump(1) + "\n");
-    out.Add(dir + "map/landmarks.geojson", mapping::LandmarkMapGeoJson(frame, built.v2, "landmark_map_v2", identity).dump(1) + "\n");
+    const io::Json v2 = mapping::LandmarkMapGeoJson(frame, built.v2, "landmark_map_v2", identity);
+    out.Add(dir + "map/landmarks.geojson", v2.dump(1) + "\n");
+    // The drives are localized on the map as its file holds it (rounded), so that `sws localize`
+    // on a drive and this folder gives the run's numbers to the last digit.
+    p.map = mapping::ParseLandmarkMapGeoJson(v2, dir + "map/landmarks.geojson").landmarks;
     out.Add(dir + "map/route.geojson", mapping::RouteGeoJson(frame, built.route).dump(1) + "\n");
     // Scored on the poles the lap passed (in range of the side lidars): all of a loop world's,
     // part of a city's.
@@ -165,10 +168,12 @@ PreparedWorld PrepareWorld(const LoadedScenario& scenario, uint64_t world_seed, 
   }
   if (s.localization.false_landmark_fraction > 0) {
     const size_t before = p.map.size();
-    p.map = WithFalseLandmarks(p.map, world, s.localization.false_landmark_fraction, s.map.trike_seed);
+    const io::Json with_false = mapping::LandmarkMapGeoJson(
+        frame, WithFalseLandmarks(p.map, world, s.localization.false_landmark_fraction, s.map.trike_seed), "landmark_map_v2",
+        {p.spec.name, world_seed});
+    out.Add(dir + "map/landmarks_with_false.geojson", with_false.dump(1) + "\n");
+    p.map = mapping::ParseLandmarkMapGeoJson(with_false, dir + "map/landmarks_with_false.geojson").landmarks;
     p.map_json["false_landmarks"] = p.map.size() - before;
-    out.Add(dir + "map/landmarks_with_false.geojson",
-            mapping::LandmarkMapGeoJson(frame, p.map, "landmark_map_v2", {p.spec.name, world_seed}).dump(1) + "\n");
   }
 
   // The chair's drives, in the world as changed since the map was made.

@@ -9,4 +9,5 @@ sws_library(stack_mapping
 sws_test(stack_mapping_test
   SOURCES trike_pose_ekf_test.cc ekf_slam_test.cc landmark_map_v1_test.cc pose_track_test.cc pose_landmark_graph_test.cc
           route_generation_test.cc annotations_file_test.cc landmark_segmentation_test.cc fence_rows_test.cc map_quality_test.cc
+          map_files_test.cc
   DEPS stack_mapping)

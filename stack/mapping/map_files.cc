@@ -77,7 +77,11 @@ io::Json ReadJsonFile(const std::filesystem::path& file) {
 }
 
 LandmarkMapFile ReadLandmarkMapGeoJson(const std::filesystem::path& file) {
-  const io::Json j = ReadJsonFile(file);
+  return ParseLandmarkMapGeoJson(ReadJsonFile(file), file.string());
+}
+
+LandmarkMapFile ParseLandmarkMapGeoJson(const io::Json& j, const std::string& name) {
+  const std::filesystem::path file = name;
   LandmarkMapFile out;
   try {
     out.origin = io::GeoJsonOrigin(j);
@@ -119,7 +123,9 @@ LandmarkMapFile ReadLandmarkMapGeoJson(const std::filesystem::path& file) {
     }
     if (p.contains("signature_m")) l.signature_m = number("signature_m");
     else if (p.contains("radius_m")) l.signature_m = number("radius_m");
+    if (p.contains("signature_sigma_m")) l.signature_sigma_m = number("signature_sigma_m");
     if (p.contains("observations")) l.observations = static_cast<int>(number("observations"));
+    if (p.contains("height_m")) l.height_m = number("height_m");
     out.landmarks.push_back(l);
   }
   return out;

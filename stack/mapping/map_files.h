@@ -37,6 +37,9 @@ struct LandmarkMapFile {
 // radius_m; its positions are exact, covariance zero; its name and seed are the identity). Throws InputError naming the file and
 // feature for anything malformed.
 LandmarkMapFile ReadLandmarkMapGeoJson(const std::filesystem::path& file);
+// The same from the JSON of such a file; `name` names it in errors. A map read back from what
+// LandmarkMapGeoJson wrote is the map a reader of the file gets, to its rounding.
+LandmarkMapFile ParseLandmarkMapGeoJson(const io::Json& json, const std::string& name);
 
 // Reads a JSON file; throws InputError naming it when missing or malformed.
 io::Json ReadJsonFile(const std::filesystem::path& file);

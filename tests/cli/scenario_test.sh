@@ -53,6 +53,24 @@ timing='"(wall_s|update_ms_mean|update_ms_p99)"'
 cmp -s <(grep -vE "$timing" "$tmp/run1/metrics.json") <(grep -vE "$timing" "$tmp/run2/metrics.json") ||
   fail "same scenario and seeds, different metrics"
 
+# A run of a mapped world is the run `sws localize` gives on its drive and map folder, to the
+# last digit, its dropout subset too.
+cat >"$tmp/mapped.yaml" <<'YAML'
+name: mapped
+world: {spec: tiny, seeds: [1]}
+map: {source: pipeline, trike_seed: 1}
+drive: {route: "1:2", seed: 3}
+localization: {landmark_fractions: [0.5], seeds: [2]}
+YAML
+"$sws" run "$tmp/mapped.yaml" --out "$tmp/mapped" >"$tmp/mapped.txt" 2>&1 || fail "mapped run: $(cat "$tmp/mapped.txt")"
+"$sws" localize "$tmp/mapped/world_seed_1/drives/drive_1_forward.swslog" --map "$tmp/mapped/world_seed_1/map" \
+  --landmark-fraction 0.5 --seed 2 --out "$tmp/mapped_again" >"$tmp/mapped_again.txt" 2>&1 || fail "localize: $(cat "$tmp/mapped_again.txt")"
+for f in trajectory.tum health.csv landmarks_used.csv; do
+  cmp -s "$tmp/mapped/world_seed_1/runs/drive_1_forward_f050_s2/$f" "$tmp/mapped_again/$f" ||
+    fail "sws run and sws localize on its map differ in $f"
+done
+[ "$(tail -n +2 "$tmp/mapped_again/landmarks_used.csv" | wc -l)" -gt 0 ] || fail "landmarks_used.csv lists no landmark"
+
 # The chair drives a world changed since the map was made: two trees cut, one planted, the meter
 # unbagged; the changed world's poles are written beside the mapped one's.
 cat >"$tmp/changed.yaml" <<'YAML'
