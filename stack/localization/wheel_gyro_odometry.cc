@@ -7,13 +7,21 @@
 
 namespace sws::localization {
 
-void WheelGyroOdometry::AddImu(const msgs::Imu& imu) { gyro_.push_back({imu.stamp, imu.angular_velocity_radps.z()}); }
+namespace {
+constexpr double kGravity = 9.80665;  // m/s^2
+}  // namespace
+
+void WheelGyroOdometry::AddImu(const msgs::Imu& imu) {
+  gyro_.push_back({imu.stamp, imu.angular_velocity_radps.z()});
+  if (imu.linear_acceleration_mps2.norm() > 0.5 * kGravity) forward_.push_back({imu.stamp, imu.linear_acceleration_mps2.x()});
+}
 
 std::optional<OdometryStep> WheelGyroOdometry::AddTicks(const msgs::WheelTicks& ticks) {
   if (!last_) {
     last_ = ticks;
     last_motion_ = ticks.stamp;
     while (!gyro_.empty() && gyro_.front().first <= ticks.stamp) gyro_.pop_front();
+    while (!forward_.empty() && forward_.front().first <= ticks.stamp) forward_.pop_front();
     return std::nullopt;
   }
   OdometryStep step;
@@ -29,6 +37,12 @@ std::optional<OdometryStep> WheelGyroOdometry::AddTicks(const msgs::WheelTicks& 
   while (!gyro_.empty() && gyro_.front().first <= step.to) {
     if (gyro_.front().first > step.from) sum += gyro_.front().second, ++n;
     gyro_.pop_front();
+  }
+  double forward_sum = 0.0;
+  int forward_n = 0;
+  while (!forward_.empty() && forward_.front().first <= step.to) {
+    if (forward_.front().first > step.from) forward_sum += forward_.front().second, ++forward_n;
+    forward_.pop_front();
   }
   const bool moving = dl != 0.0 || dr != 0.0;
   if (moving) last_motion_ = step.to;
@@ -71,6 +85,13 @@ std::optional<OdometryStep> WheelGyroOdometry::AddTicks(const msgs::WheelTicks& 
     step.slipping = slipping && !stuck;
     step.gyro = slipping;  // a slip or a stuck encoder: the turn comes from the gyro
     step.omega_radps = slipping ? gyro_rate : encoder_rate;
+    // The grade: the forward specific force is g sin(grade) plus the chair's own acceleration.
+    if (config_.grade_time_constant_s > 0 && forward_n > 0) {
+      const double sine = (forward_sum / forward_n - (step.v_mps - last_speed_) / dt) / kGravity;
+      grade_sine_ += std::min(1.0, dt / config_.grade_time_constant_s) * (std::clamp(sine, -0.5, 0.5) - grade_sine_);
+    }
+    last_speed_ = step.v_mps;
+    step.v_mps *= std::sqrt(1.0 - grade_sine_ * grade_sine_);
     pose_ = DriveArc(pose_, step.v_mps, step.omega_radps, dt);
   }
   last_ = ticks;

@@ -7,6 +7,9 @@
 // encoders' turn rate; and the track the encoders' turn rate assumes is learnt from the gyro
 // while turning (worn tyres, caster scrub: the effective track is not the drawing's). Without
 // gyro readings over a step, the encoders' own turn is used.
+// On a grade the encoders measure the distance along the slope, and the map is flat: the
+// distance is projected by the cosine of the grade, which the accelerometer's forward specific
+// force gives (less the encoders' own acceleration; an 8.5 % grade makes 0.36 % of the distance).
 // Output per encoder reading: the step's (v, omega) for the particle filter's motion model,
 // whether a wheel slipped (its distance is then suspect, too), and the integrated odometric pose.
 #pragma once
@@ -42,6 +45,9 @@ struct WheelGyroOdometryConfig {
   // the encoder / gyro turn-rate ratio with this time constant (of turning time); 0: off.
   double track_time_constant_s = 5.0;
   double track_min_turn_radps = 0.05;
+  // The grade's sine, (forward specific force - encoder acceleration) / g, follows with this
+  // time constant (s; the chair's bumps and starts average out); 0: no projection.
+  double grade_time_constant_s = 1.0;
 
   template <class A>
   void Visit(A& a) {
@@ -56,6 +62,7 @@ struct WheelGyroOdometryConfig {
     a("straight_max_turn_radps", straight_max_turn_radps, {0.0, 10.0});
     a("track_time_constant_s", track_time_constant_s, {0.0, 1e6});
     a("track_min_turn_radps", track_min_turn_radps, {0.0, 10.0});
+    a("grade_time_constant_s", grade_time_constant_s, {0.0, 1e6});
   }
 };
 
@@ -70,7 +77,9 @@ class WheelGyroOdometry {
  public:
   explicit WheelGyroOdometry(const WheelGyroOdometryConfig& config = {}) : config_(config) {}
 
-  // Gyro readings (yaw rate about the base's z; the IMU is mounted level) in time order.
+  // IMU readings in time order: the yaw rate about the base's z (the IMU is mounted level) and
+  // the forward specific force (a reading whose specific force is under half of g has no
+  // accelerometer, and gives no grade).
   void AddImu(const msgs::Imu& imu);
   // The step since the previous reading (none for the first).
   std::optional<OdometryStep> AddTicks(const msgs::WheelTicks& ticks);
@@ -79,10 +88,14 @@ class WheelGyroOdometry {
   double gyro_bias_radps() const { return bias_; }
   double track_scale() const { return track_scale_; }  // effective / configured track width
   int64_t stuck_encoder_steps() const { return stuck_encoder_steps_; }  // steps bridged so far
+  double grade_sine() const { return grade_sine_; }  // along the heading, uphill positive
 
  private:
   WheelGyroOdometryConfig config_;
-  std::deque<std::pair<Time, double>> gyro_;  // yaw rates not yet used by a step
+  std::deque<std::pair<Time, double>> gyro_;     // yaw rates not yet used by a step
+  std::deque<std::pair<Time, double>> forward_;  // forward specific forces (m/s^2) not yet used
+  double grade_sine_ = 0.0;
+  double last_speed_ = 0.0;
   std::optional<msgs::WheelTicks> last_;
   Time last_motion_;
   double bias_ = 0.0;

@@ -143,3 +143,43 @@ TEST(WheelGyroOdometry, TheOtherWheelAndTheGyroBridgeAStuckEncoder) {
 
 }  // namespace
 }  // namespace sws::localization
+
+namespace sws::localization {
+namespace {
+
+// The chair stands 2 s, speeds up at 0.8 m/s^2 and climbs a 10 % grade at 1 m/s for 60 s; the
+// encoders see the distance along the slope, the accelerometer g sin(grade) plus the chair's
+// acceleration, with 0.3 m/s^2 of noise at 100 Hz. Returns the odometry's error in the
+// horizontal distance (m) and its grade.
+std::pair<double, double> ClimbAGrade(const WheelGyroOdometryConfig& config) {
+  RandomStream random(5, "grade");
+  WheelGyroOdometry odometry(config);
+  const double grade = std::atan(0.10), r = config.wheel_radius_m, cpr = 16384;
+  double wheel = 0.0, v = 0.0, horizontal = 0.0;
+  for (int k = 0; k <= 6200; ++k) {
+    const double t = k * 0.01;
+    const double a = t < 2.0 || v >= 1.0 ? 0.0 : 0.8;
+    if (k > 0) {
+      v = std::min(1.0, v + a * 0.01);
+      wheel += v * 0.01 / r;
+      horizontal += v * 0.01 * std::cos(grade);
+    }
+    msgs::Imu imu = GyroAt(t, random.Normal(0, 0.0035));
+    imu.linear_acceleration_mps2 = {9.80665 * std::sin(grade) + a + random.Normal(0, 0.3), 0.0, 9.80665 * std::cos(grade)};
+    odometry.AddImu(imu);
+    if (k % 2 == 0) odometry.AddTicks(TicksAt(t, wheel, wheel, cpr));
+  }
+  return {odometry.pose().translation().x() - horizontal, odometry.grade_sine()};
+}
+
+TEST(WheelGyroOdometry, OnAGradeTheDistanceIsTheHorizontalOne) {
+  const auto [error, sine] = ClimbAGrade({});
+  EXPECT_LT(std::abs(error), 0.03);  // of 60 m (measured: 0.001 m; without the projection 0.29 m)
+  EXPECT_NEAR(sine, std::sin(std::atan(0.10)), 0.01);
+  WheelGyroOdometryConfig flat;
+  flat.grade_time_constant_s = 0.0;
+  EXPECT_GT(ClimbAGrade(flat).first, 0.25) << "the slope distance is 0.5 % longer";
+}
+
+}  // namespace
+}  // namespace sws::localization
