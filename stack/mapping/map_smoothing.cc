@@ -32,6 +32,9 @@ class DeadReckoning {
     // The encoders' track is the trike's own (no caster scrub); learnt from a gyro biased by a
     // milliradian per second it would turn every corner by a percent.
     config.track_time_constant_s = 0.0;
+    // The trike's distances stay the encoders': its odometry noise model is fitted to them, and
+    // projected by the grade world 1's map went from 0.098 to 0.159 m mean error.
+    config.grade_time_constant_s = 0.0;
     localization::WheelGyroOdometry odometry(config);
     // The gyro first where both have a reading at one time: a step uses the readings up to its end.
     std::vector<std::string> inputs = {streams.wheel_ticks};
