@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "stack/localization/velocity_motion_model.h"
 
@@ -9,6 +10,17 @@ namespace sws::localization {
 
 namespace {
 constexpr double kGravity = 9.80665;  // m/s^2
+
+// Takes the readings up to `to` off the front of `readings`; returns the sum and count of those
+// after `from` (a step's).
+std::pair<double, int> TakeStep(std::deque<std::pair<Time, double>>& readings, Time from, Time to) {
+  std::pair<double, int> taken{0.0, 0};
+  while (!readings.empty() && readings.front().first <= to) {
+    if (readings.front().first > from) taken.first += readings.front().second, ++taken.second;
+    readings.pop_front();
+  }
+  return taken;
+}
 }  // namespace
 
 void WheelGyroOdometry::AddImu(const msgs::Imu& imu) {
@@ -20,8 +32,8 @@ std::optional<OdometryStep> WheelGyroOdometry::AddTicks(const msgs::WheelTicks& 
   if (!last_) {
     last_ = ticks;
     last_motion_ = ticks.stamp;
-    while (!gyro_.empty() && gyro_.front().first <= ticks.stamp) gyro_.pop_front();
-    while (!forward_.empty() && forward_.front().first <= ticks.stamp) forward_.pop_front();
+    TakeStep(gyro_, ticks.stamp, ticks.stamp);
+    TakeStep(forward_, ticks.stamp, ticks.stamp);
     return std::nullopt;
   }
   OdometryStep step;
@@ -31,19 +43,9 @@ std::optional<OdometryStep> WheelGyroOdometry::AddTicks(const msgs::WheelTicks& 
   const double per_tick = 2.0 * M_PI * config_.wheel_radius_m / std::max(1, ticks.ticks_per_revolution);
   const double dl = static_cast<double>(ticks.left_ticks - last_->left_ticks) * per_tick;
   const double dr = static_cast<double>(ticks.right_ticks - last_->right_ticks) * per_tick;
-  // The gyro's mean rate over the step.
-  double sum = 0.0;
-  int n = 0;
-  while (!gyro_.empty() && gyro_.front().first <= step.to) {
-    if (gyro_.front().first > step.from) sum += gyro_.front().second, ++n;
-    gyro_.pop_front();
-  }
-  double forward_sum = 0.0;
-  int forward_n = 0;
-  while (!forward_.empty() && forward_.front().first <= step.to) {
-    if (forward_.front().first > step.from) forward_sum += forward_.front().second, ++forward_n;
-    forward_.pop_front();
-  }
+  // The gyro's readings over the step, and the accelerometer's forward ones.
+  const auto [sum, n] = TakeStep(gyro_, step.from, step.to);
+  const auto [forward_sum, forward_n] = TakeStep(forward_, step.from, step.to);
   const bool moving = dl != 0.0 || dr != 0.0;
   if (moving) last_motion_ = step.to;
   if (!moving && n > 0 && (step.to - last_motion_).seconds() >= config_.stationary_s) {

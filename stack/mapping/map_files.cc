@@ -81,12 +81,11 @@ LandmarkMapFile ReadLandmarkMapGeoJson(const std::filesystem::path& file) {
 }
 
 LandmarkMapFile ParseLandmarkMapGeoJson(const io::Json& j, const std::string& name) {
-  const std::filesystem::path file = name;
   LandmarkMapFile out;
   try {
     out.origin = io::GeoJsonOrigin(j);
   } catch (const std::exception& e) {
-    throw InputError(file.string() + ": no map frame in the collection's properties: " + e.what());
+    throw InputError(name + ": no map frame in the collection's properties: " + e.what());
   }
   // A map names its world as "world" and "world_seed"; a world's own file as "name" and "seed".
   if (j.contains("properties") && j["properties"].is_object()) {
@@ -97,14 +96,14 @@ LandmarkMapFile ParseLandmarkMapGeoJson(const io::Json& j, const std::string& na
     if (p.contains(world_key) && p[world_key].is_string()) out.identity.world = p[world_key].get<std::string>();
     if (p.contains(seed_key)) {
       if (!p[seed_key].is_number_unsigned())
-        throw InputError(file.string() + ": properties." + seed_key + " is not a non-negative whole number");
+        throw InputError(name + ": properties." + seed_key + " is not a non-negative whole number");
       out.identity.world_seed = p[seed_key].get<uint64_t>();
     }
   }
-  if (!j.contains("features") || !j["features"].is_array()) throw InputError(file.string() + ": no 'features' array");
+  if (!j.contains("features") || !j["features"].is_array()) throw InputError(name + ": no 'features' array");
   int index = 0;
   for (const io::Json& f : j["features"]) {
-    const std::string where = file.string() + ": features[" + std::to_string(index++) + "]";
+    const std::string where = name + ": features[" + std::to_string(index++) + "]";
     if (!f.contains("properties") || !f["properties"].is_object()) throw InputError(where + ": no properties");
     const io::Json& p = f["properties"];
     auto number = [&](const char* key) {
